@@ -426,6 +426,11 @@ const A_PATTERN: [&[usize]; NX] = [
 const B_PATTERN: [&[usize]; NU] = [&[3, 4, 5], &[6], &[7], &[8]];
 
 /// The MPC: parameters, aerodynamic model, and the workspace of the last step.
+///
+/// Serialized as its parameters, model and last command (the fallback when `u_d,0` is
+/// unusable); the workspace is rebuilt at every step, so a restored MPC continues the run.
+#[derive(Serialize, Deserialize)]
+#[serde(try_from = "MpcSnapshot", into = "MpcSnapshot")]
 pub struct Mpc {
     params: MpcParams,
     aero: TailsitterAero,
@@ -490,6 +495,35 @@ fn parameter(name: &'static str, value: impl std::fmt::Debug, reason: &'static s
         name,
         value: format!("{value:?}"),
         reason,
+    }
+}
+
+/// What an [`Mpc`] serializes to.
+#[derive(Serialize, Deserialize)]
+struct MpcSnapshot {
+    params: MpcParams,
+    aero: TailsitterAero,
+    mass: f64,
+    last_command: [f64; NU],
+}
+
+impl From<Mpc> for MpcSnapshot {
+    fn from(m: Mpc) -> Self {
+        MpcSnapshot {
+            params: m.params,
+            aero: m.aero,
+            mass: m.mass,
+            last_command: m.last_command.into(),
+        }
+    }
+}
+
+impl TryFrom<MpcSnapshot> for Mpc {
+    type Error = MpcError;
+    fn try_from(s: MpcSnapshot) -> Result<Self, MpcError> {
+        let mut mpc = Mpc::new(s.params, s.aero, s.mass)?;
+        mpc.last_command = Input::from(s.last_command);
+        Ok(mpc)
     }
 }
 

@@ -329,12 +329,16 @@ impl Mixer {
     /// 1. pitch and yaw torque (thrust-differential axes, the strong ones that hold the
     ///    attitude in hover) first: if they cannot be met at any collective they are scaled
     ///    down together (direction kept);
-    /// 2. then roll torque (the weak drag-torque axis), scaled down as needed on top of 1;
-    /// 3. then the collective thrust, moved to the nearest value that fits.
+    /// 2. then the collective thrust, moved to the nearest value that fits 1;
+    /// 3. then roll torque (the weak drag-torque axis about the thrust axis), scaled down to
+    ///    what fits at that collective: it never moves the thrust.
     ///
-    /// This is torque priority over thrust, as PX4's multicopter mixer does for roll/pitch
-    /// over thrust and yaw (Lu et al. mix "using the standard quadrotor configuration"). A
-    /// non-finite request gives all-zero throttles, flagged saturated.
+    /// This is PX4's multicopter priority (roll/pitch over thrust, thrust over yaw; here the
+    /// drag-torque axis is x_b, Lu et al. mix "using the standard quadrotor configuration").
+    /// Letting the weak axis raise the collective instead gives thrust the MPC did not ask
+    /// for whenever the command is low (cruise, a_T ≈ 2 m/s², 9 % throttle), and the vehicle
+    /// runs ahead of its reference. A non-finite request gives all-zero throttles, flagged
+    /// saturated.
     pub fn mix_detailed(&self, thrust: f64, torque: &Vector3<f64>) -> MixResult {
         if !(thrust.is_finite() && torque.iter().all(|x| x.is_finite())) {
             return MixResult {
@@ -352,23 +356,33 @@ impl Mixer {
 
         let k_yz = max_scale(&[0.0; 4], &t_yz, &d);
         let base: [f64; 4] = std::array::from_fn(|i| k_yz * t_yz[i]);
-        let k_x = max_scale(&base, &t_x, &d);
-        let t: [f64; 4] = std::array::from_fn(|i| base[i] + k_x * t_x[i]);
 
-        // Collective interval that keeps every rotor in [0, 1] with this torque.
-        let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
-        for i in 0..4 {
-            if d[i] > 0.0 {
-                lo = lo.max(-t[i] / d[i]);
-                hi = hi.min((1.0 - t[i]) / d[i]);
-            }
-        }
-        let s = if lo <= hi {
-            thrust.clamp(lo, hi)
+        let full: [f64; 4] = std::array::from_fn(|i| base[i] + t_x[i]);
+        let (lo, hi) = collective_interval(&full, &d);
+        let (s, k_x) = if lo <= thrust && thrust <= hi {
+            (thrust, 1.0) // the whole request fits
         } else {
-            0.5 * (lo + hi) // empty only by rounding at a vertex
+            // Keep the collective as close to the request as pitch/yaw allow, then give roll
+            // the largest share every rotor has room for at that collective.
+            let (lo, hi) = collective_interval(&base, &d);
+            let s = if lo <= hi {
+                thrust.clamp(lo, hi)
+            } else {
+                0.5 * (lo + hi) // empty only by rounding at a vertex
+            };
+            let mut k_x = 1.0_f64;
+            for i in 0..4 {
+                let v = base[i] + s * d[i];
+                if t_x[i] > 0.0 {
+                    k_x = k_x.min(((1.0 - v) / t_x[i]).max(0.0));
+                } else if t_x[i] < 0.0 {
+                    k_x = k_x.min((-v / t_x[i]).max(0.0));
+                }
+            }
+            (s, k_x)
         };
-        let command: [f64; 4] = std::array::from_fn(|i| (t[i] + s * d[i]).clamp(0.0, 1.0));
+        let v: [f64; 4] = std::array::from_fn(|i| base[i] + s * d[i]);
+        let command: [f64; 4] = std::array::from_fn(|i| (v[i] + k_x * t_x[i]).clamp(0.0, 1.0));
         let thrust_scale = 1.0 / d.iter().fold(f64::INFINITY, |a, &x| a.min(x.abs()));
         let saturated = k_yz < 1.0 - SAT_TOL
             || k_x < 1.0 - SAT_TOL
@@ -381,6 +395,18 @@ impl Mixer {
             thrust: s,
         }
     }
+}
+
+/// Collectives `s` that keep every rotor of `t + s·d` in [0, 1] (`lo > hi` if none).
+fn collective_interval(t: &[f64; 4], d: &[f64; 4]) -> (f64, f64) {
+    let (mut lo, mut hi) = (f64::NEG_INFINITY, f64::INFINITY);
+    for i in 0..4 {
+        if d[i] > 0.0 {
+            lo = lo.max(-t[i] / d[i]);
+            hi = hi.min((1.0 - t[i]) / d[i]);
+        }
+    }
+    (lo, hi)
 }
 
 /// Largest `k ∈ [0, 1]` such that some collective `s` puts `base + k·dir + s·d` in [0, 1]⁴

@@ -9,6 +9,12 @@
 //! order position, velocity, attitude, angular velocity (x, y, z each), drawn whether or not a
 //! σ is zero so that changing one σ does not change the others' noise.
 //!
+//! With `correlation_time` τ > 0 the noise is a first-order Gauss–Markov process instead of
+//! white: `η_k = a η_{k−1} + √(1 − a²) z_k`, `a = exp(−T/τ)`, started in its stationary
+//! distribution, with the same σ. That is the error of a state estimator's output (what a
+//! controller actually sees), which is correlated over the filter's time constant; the white
+//! case (τ = 0) is `η_k = z_k`, the stateless [`measure`]. [`Sensor`] carries η.
+//!
 //! Attitude noise is a small body-frame rotation, `q_meas = q ⊗ Exp(n)`, `n ~ N(0, σ² I)`
 //! (rotation vector, rad): the error an estimator reports about its own body axes.
 
@@ -48,6 +54,9 @@ pub struct SensorParams {
     pub angular_velocity_std: f64,
     /// Seed of the noise sequence.
     pub seed: u64,
+    /// Correlation time τ of the noise, s; 0 = white.
+    #[serde(default)]
+    pub correlation_time: f64,
 }
 
 impl Default for SensorParams {
@@ -59,6 +68,7 @@ impl Default for SensorParams {
             attitude_std: 0.0,
             angular_velocity_std: 0.0,
             seed: 1,
+            correlation_time: 0.0,
         }
     }
 }
@@ -75,6 +85,7 @@ impl SensorParams {
             attitude_std: 0.5 * DEG,
             angular_velocity_std: 0.5 * DEG,
             seed,
+            correlation_time: 0.0,
         }
     }
 
@@ -85,6 +96,7 @@ impl SensorParams {
             ("velocity_std", self.velocity_std, "m/s"),
             ("attitude_std", self.attitude_std, "rad"),
             ("angular_velocity_std", self.angular_velocity_std, "rad/s"),
+            ("correlation_time", self.correlation_time, "s"),
         ] {
             if !(v.is_finite() && v >= 0.0) {
                 return Err(SensorError::InvalidParameter {
@@ -139,10 +151,15 @@ fn add_noise(v: &Vector3<f64>, sigma: f64, z: &[f64]) -> Vector3<f64> {
     }
 }
 
-/// The measurement of `truth` at sample `k`. Deterministic in `(params.seed, k)`; a zero σ
-/// passes its channel through bit-exactly; the attitude stays a unit quaternion.
+/// The measurement of `truth` at sample `k` with white noise. Deterministic in
+/// `(params.seed, k)`; a zero σ passes its channel through bit-exactly; the attitude stays a
+/// unit quaternion.
 pub fn measure(params: &SensorParams, k: u64, truth: &RigidBodyState) -> Measured {
-    let z = normals(&mut sample_rng(params.seed, k));
+    apply(params, &normals(&mut sample_rng(params.seed, k)), truth)
+}
+
+/// `truth` plus the standard-normal noise `z` scaled by the σ of each channel.
+fn apply(params: &SensorParams, z: &[f64; 12], truth: &RigidBodyState) -> Measured {
     let attitude = if params.attitude_std == 0.0 {
         truth.attitude
     } else {
@@ -160,6 +177,56 @@ pub fn measure(params: &SensorParams, k: u64, truth: &RigidBodyState) -> Measure
             params.angular_velocity_std,
             &z[9..12],
         ),
+    }
+}
+
+/// A sensor sampled every `period`, with the noise state of the correlated case.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Sensor {
+    params: SensorParams,
+    /// a = exp(−T/τ) (0 when white).
+    decay: f64,
+    /// η of the last sample, standard normal per channel; `None` before the first.
+    eta: Option<[f64; 12]>,
+}
+
+impl Sensor {
+    /// Validates the parameters; `period` > 0 s.
+    pub fn new(params: SensorParams, period: f64) -> Result<Self, SensorError> {
+        params.validate()?;
+        if !(period.is_finite() && period > 0.0) {
+            return Err(SensorError::InvalidParameter {
+                field: "sample_period",
+                value: period.to_string(),
+                reason: "must be finite and > 0 (s)".into(),
+            });
+        }
+        let tau = params.correlation_time;
+        Ok(Sensor {
+            params,
+            decay: if tau > 0.0 {
+                (-period / tau).exp()
+            } else {
+                0.0
+            },
+            eta: None,
+        })
+    }
+
+    /// The measurement at sample `k` (samples in increasing order). White noise equals
+    /// [`measure`] exactly.
+    pub fn measure(&mut self, k: u64, truth: &RigidBodyState) -> Measured {
+        let z = normals(&mut sample_rng(self.params.seed, k));
+        let a = self.decay;
+        let eta = match self.eta {
+            Some(prev) if a > 0.0 => {
+                let b = (1.0 - a * a).sqrt();
+                std::array::from_fn(|i| a * prev[i] + b * z[i])
+            }
+            _ => z,
+        };
+        self.eta = Some(eta);
+        apply(&self.params, &eta, truth)
     }
 }
 

@@ -204,6 +204,16 @@ fn saturation_priorities() {
     );
     let (_, tau) = steady_state_wrench(&p, &r.command);
     assert!((tau.y / tau.z + 2.0).abs() < 1e-9, "{tau}");
+    // Low collective (cruise, ~9 % throttle) with more roll than it leaves room for: the roll
+    // is scaled, the thrust stays what was asked (the weak axis never raises the collective).
+    let low = 0.1 * 4.0 * max_rotor_thrust(&p);
+    let r = mixer.mix_detailed(low, &Vector3::new(0.4, 0.1, 0.0));
+    assert!(
+        r.saturated && r.roll_scale < 1.0 && r.thrust == low,
+        "{r:?}"
+    );
+    let (t, tau) = steady_state_wrench(&p, &r.command);
+    assert!((t - low).abs() < 1e-9 && (tau.y - 0.1).abs() < 1e-9 && tau.x > 0.0);
     // Negative thrust request: rotors idle at zero, flagged.
     let (u, sat) = mix(&p, -5.0, &Vector3::zeros());
     assert!(sat && u == [0.0; 4]);

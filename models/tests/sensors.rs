@@ -3,7 +3,7 @@
 
 use nalgebra::{UnitQuaternion, Vector3};
 use vtol_models::rigid_body::RigidBodyState;
-use vtol_models::sensors::{SensorError, SensorParams, measure, sample_index};
+use vtol_models::sensors::{Sensor, SensorError, SensorParams, measure, sample_index};
 
 fn truth() -> RigidBodyState {
     RigidBodyState {
@@ -183,4 +183,49 @@ fn validate_names_the_bad_field() {
         }),
         "angular_velocity_std"
     );
+}
+
+#[test]
+fn white_sensor_equals_the_stateless_measurement() {
+    let x = truth();
+    let p = SensorParams::nominal(5);
+    let mut s = Sensor::new(p, 1e-3).unwrap();
+    for k in 0..50 {
+        assert_eq!(s.measure(k, &x), measure(&p, k, &x));
+    }
+}
+
+#[test]
+fn correlated_noise_has_the_requested_sigma_and_correlation_time() {
+    // First-order Gauss-Markov: stationary σ unchanged, lag-m autocorrelation exp(-m T / τ).
+    let x = truth();
+    let (period, tau) = (1e-3, 0.05);
+    let p = SensorParams {
+        correlation_time: tau,
+        ..SensorParams::nominal(9)
+    };
+    let mut s = Sensor::new(p, period).unwrap();
+    let n = 400_000;
+    let e: Vec<f64> = (0..n as u64)
+        .map(|k| s.measure(k, &x).position.x - x.position.x)
+        .collect();
+    let var = e.iter().map(|v| v * v).sum::<f64>() / n as f64;
+    let sigma = var.sqrt();
+    assert!((sigma - 0.02).abs() < 0.02 * 0.05, "σ {sigma}");
+    for lag in [10usize, 50] {
+        let c = e.iter().zip(&e[lag..]).map(|(a, b)| a * b).sum::<f64>() / (n - lag) as f64 / var;
+        let want = (-(lag as f64) * period / tau).exp();
+        assert!((c - want).abs() < 0.03, "lag {lag}: {c} vs {want}");
+    }
+    assert!(
+        Sensor::new(
+            SensorParams {
+                correlation_time: -1.0,
+                ..p
+            },
+            period
+        )
+        .is_err()
+    );
+    assert!(Sensor::new(p, 0.0).is_err());
 }

@@ -7,7 +7,7 @@ use fmi::traits::FmiImport;
 use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
-pub const UNITS: [&str; 8] = [
+pub const UNITS: [&str; 9] = [
     "tailsitter_dynamics",
     "tailsitter_aero",
     "wind",
@@ -16,6 +16,7 @@ pub const UNITS: [&str; 8] = [
     "tailsitter_propulsion",
     "rate_controller",
     "sensors",
+    "mpc",
 ];
 
 pub fn workspace() -> PathBuf {

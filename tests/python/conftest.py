@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 FMU_DIR = TARGET / "fmu"
 SSP_DIR = TARGET / "ssp"
-UNITS = ["tailsitter_dynamics", "tailsitter_aero", "wind", "trajectory", "flatness", "tailsitter_propulsion", "rate_controller", "sensors"]
+UNITS = ["tailsitter_dynamics", "tailsitter_aero", "wind", "trajectory", "flatness", "tailsitter_propulsion", "rate_controller", "sensors", "mpc"]
 
 
 def fmu(unit: str) -> str:

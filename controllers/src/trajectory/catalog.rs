@@ -14,9 +14,11 @@ use super::{
     CircularArc, FlatOutput, Piece, Trajectory, TrajectoryError, Waypoint, constant_velocity,
     min_snap,
 };
-use nalgebra::Vector3;
+use crate::flatness::{Flatness, FlatnessError, Memory};
+use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use std::f64::consts::PI;
-use vtol_models::honghu::GRAVITY;
+use vtol_models::honghu::{GRAVITY, MASS};
+use vtol_models::tailsitter_aero::TailsitterAero;
 
 /// Altitude of every example, as the NED `z` coordinate, m (50 m above the origin).
 pub const ALTITUDE_Z: f64 = -50.0;
@@ -49,6 +51,17 @@ pub fn catalog() -> Result<Vec<CatalogEntry>, TrajectoryError> {
         banked_turn()?,
         inverted_transition()?,
         loop_manoeuvre()?,
+        level(5.0)?,
+        level(8.0)?,
+        level(12.0)?,
+        level(15.0)?,
+        level(18.0)?,
+        level(20.0)?,
+        loiter(8.0)?,
+        loiter(12.0)?,
+        loiter(18.0)?,
+        window_single()?,
+        window_double()?,
     ])
 }
 
@@ -77,12 +90,15 @@ pub fn hover() -> Result<CatalogEntry, TrajectoryError> {
 ///
 /// Each transition is the single order-9 piece from rest to `speed` with a, j, s = 0 at both
 /// ends over `accel_time`, covering `speed·accel_time/2` (its velocity is then the 7th-order
-/// smoothstep, peak acceleration `2.1875·speed/accel_time`).
+/// smoothstep, peak acceleration `2.1875·speed/accel_time`). The backward transition is the
+/// same over `decel_time`.
+#[allow(clippy::too_many_arguments)]
 fn straight_transition(
     name: &'static str,
     speed: f64,
     accel_time: f64,
     cruise_time: f64,
+    decel_time: f64,
     body_z: [f64; 3],
     description: String,
 ) -> Result<CatalogEntry, TrajectoryError> {
@@ -92,11 +108,11 @@ fn straight_transition(
     let t1 = HOVER_HOLD;
     let t2 = t1 + accel_time;
     let t3 = t2 + cruise_time;
-    let t4 = t3 + accel_time;
+    let t4 = t3 + decel_time;
     let t5 = t4 + HOVER_HOLD;
     let cruise_start = p0 + d * north;
     let cruise_end = cruise_start + speed * cruise_time * north;
-    let p_end = cruise_end + d * north;
+    let p_end = cruise_end + 0.5 * speed * decel_time * north;
     let mut trajectory = min_snap(&[
         Waypoint::hover(0.0, p0),
         Waypoint::hover(t1, p0),
@@ -128,6 +144,7 @@ pub fn transition_18ms() -> Result<CatalogEntry, TrajectoryError> {
         18.0,
         7.0,
         6.0,
+        7.0,
         [1.0, 0.0, 0.0],
         "Lu et al. Fig. 15 phases I-IV: hover 2 s at the origin, forward transition toward north \
          to 18 m/s in 7 s (63 m), level cruise at 18 m/s for 6 s (108 m), backward transition \
@@ -145,6 +162,7 @@ pub fn inverted_transition() -> Result<CatalogEntry, TrajectoryError> {
         12.0,
         6.0,
         5.0,
+        6.0,
         [-1.0, 0.0, 0.0],
         "Inverted straight line (Lu et al. Fig. 14, 15 phases V-VII): hover 2 s at the origin, \
          transition toward north to 12 m/s in 6 s (36 m), level cruise at 12 m/s for 5 s \
@@ -342,6 +360,445 @@ pub fn loop_manoeuvre() -> Result<CatalogEntry, TrajectoryError> {
         trajectory,
         arcs: vec![(arc_start, arc)],
     })
+}
+
+/// Forward transition time of the level and loiter examples for cruise speed
+/// `speed`: `max(4, 2.1875·speed/4)` s, so that the peak acceleration `2.1875·speed/T` of the
+/// order-9 transition piece is at most 4 m/s².
+pub fn transition_time(speed: f64) -> f64 {
+    (2.1875 * speed / 4.0).max(4.0)
+}
+
+/// Backward transition time of the level examples: `max(4, 2.1875·speed/2.5)` s (peak
+/// deceleration 2.5 m/s²): drag alone decelerates the Hong Hu by about 4 m/s² at 20 m/s, so
+/// with 4 m/s² the reference `a_T` drops below zero there, and with 3 m/s² to 0.4 m/s²,
+/// under the MPC's lower bound of 0.5 m/s².
+pub fn backward_transition_time(speed: f64) -> f64 {
+    (2.1875 * speed / 2.5).max(4.0)
+}
+
+/// Level cruise time of the `level_*` examples, s (Lu §8.3.1: 4–5 s of constant velocity).
+pub const LEVEL_CRUISE: f64 = 6.0;
+
+/// `level_<V>ms.json`: hover 2 s, forward transition toward north to `speed` in
+/// [`transition_time`], [`LEVEL_CRUISE`] s level cruise, backward transition, hover 2 s
+/// (Lu §8.3.1, Fig. 15 phases I–IV, the speed set of Fig. 16). Upright, `z_b^fix = [1,0,0]`.
+pub fn level(speed: f64) -> Result<CatalogEntry, TrajectoryError> {
+    let name = match speed as u32 {
+        5 => "level_5ms",
+        8 => "level_8ms",
+        12 => "level_12ms",
+        15 => "level_15ms",
+        18 => "level_18ms",
+        20 => "level_20ms",
+        _ => {
+            return Err(TrajectoryError::MinSnap(format!(
+                "no level example for {speed} m/s"
+            )));
+        }
+    };
+    let t = transition_time(speed);
+    let tb = backward_transition_time(speed);
+    let d = 0.5 * speed * t;
+    let db = 0.5 * speed * tb;
+    let cruise = speed * LEVEL_CRUISE;
+    straight_transition(
+        name,
+        speed,
+        t,
+        LEVEL_CRUISE,
+        tb,
+        [1.0, 0.0, 0.0],
+        format!(
+            "Straight-line level flight at {speed} m/s (Lu et al. §8.3.1, Fig. 15 phases I-IV; \
+             one of the speeds of Fig. 16): hover 2 s at the origin, forward transition toward \
+             north to {speed} m/s in {t} s ({d:.2} m, peak acceleration {a:.2} m/s^2), level \
+             cruise at {speed} m/s for {LEVEL_CRUISE} s ({cruise:.0} m), backward transition to \
+             hover in {tb} s ({db:.2} m, peak deceleration {b:.2} m/s^2), hover 2 s; {total:.2} \
+             m north in {dur:.3} s. Altitude 50 m (z = -50 m) throughout. initial_body_z \
+             [1,0,0] (belly toward north): upright level flight.",
+            a = 2.1875 * speed / t,
+            b = 2.1875 * speed / tb,
+            total = d + cruise + db,
+            dur = 2.0 * HOVER_HOLD + t + tb + LEVEL_CRUISE,
+        ),
+    )
+}
+
+/// Radius of the loiter examples, m (Lu §8.3.2).
+pub const LOITER_RADIUS: f64 = 50.0;
+/// Curvature ramp time into and out of the loiter circle, s.
+pub const LOITER_RAMP: f64 = 2.0;
+
+/// `loiter_<V>ms.json`: hover 2 s, forward transition toward north to `speed`
+/// ([`transition_time`]), 2 s straight, clothoid-like ramp into a level right-hand circle of
+/// radius [`LOITER_RADIUS`], one full turn (360° of heading, ramps included), ramp out, 2 s
+/// straight north, backward transition ([`backward_transition_time`]), hover 2 s (Lu §8.3.2, Fig. 18–20). The circle is
+/// recorded in [`CatalogEntry::arcs`].
+pub fn loiter(speed: f64) -> Result<CatalogEntry, TrajectoryError> {
+    let name = match speed as u32 {
+        8 => "loiter_8ms",
+        12 => "loiter_12ms",
+        18 => "loiter_18ms",
+        _ => {
+            return Err(TrajectoryError::MinSnap(format!(
+                "no loiter example for {speed} m/s"
+            )));
+        }
+    };
+    let north = Vector3::x();
+    let ramp = LOITER_RAMP;
+    let t_acc = transition_time(speed);
+    let t_dec = backward_transition_time(speed);
+    let d = 0.5 * speed * t_acc;
+    let db = 0.5 * speed * t_dec;
+    let p0 = origin();
+    let p1 = p0 + d * north;
+    let mut pieces = vec![
+        Piece::hover(p0, HOVER_HOLD),
+        Piece::hermite(
+            t_acc,
+            &FlatOutput::hover(p0),
+            &FlatOutput::constant_velocity(p1, speed * north),
+        ),
+    ];
+    let (turn, arc_offset, arc) = line_circle_line(
+        p1,
+        north,
+        Vector3::y(),
+        speed,
+        LOITER_RADIUS,
+        2.0 * PI,
+        ramp,
+    )?;
+    pieces.extend(turn);
+    let e = pieces[pieces.len() - 1].end_state();
+    let p_end = e.position + db * e.velocity / speed;
+    pieces.push(Piece::hermite(
+        t_dec,
+        &FlatOutput::constant_velocity(e.position, e.velocity),
+        &FlatOutput::hover(p_end),
+    ));
+    pieces.push(Piece::hover(p_end, HOVER_HOLD));
+    let arc_start = HOVER_HOLD + t_acc + arc_offset;
+    let duration: f64 = pieces.iter().map(|p| p.duration).sum();
+    let trajectory = Trajectory::new(
+        0.0,
+        pieces,
+        Some([1.0, 0.0, 0.0]),
+        format!(
+            "Loiter at {speed} m/s (Lu et al. §8.3.2, Fig. 18-20; one of the speeds of Fig. 20): \
+             hover 2 s at the origin, 50 m altitude; forward transition toward north to \
+             {speed} m/s in {t_acc} s ({d:.2} m); 2 s straight; {ramp:.2} s curvature ramp \
+             into a level right-hand circle of radius {LOITER_RADIUS} m ({w:.3} rad/s, \
+             centripetal {ac:.2} m/s^2, {arc_deg:.1} deg on the circle); {ramp:.2} s ramp \
+             out (360 deg of heading in all); 2 s straight toward north; backward transition \
+             to hover in {t_dec} s ({db:.2} m); hover 2 s. {duration:.3} s in all, level \
+             (z = -50 m) throughout. initial_body_z [1,0,0]: upright (y_b east).",
+            w = speed / LOITER_RADIUS,
+            ac = speed * speed / LOITER_RADIUS,
+            arc_deg = arc.sweep().to_degrees(),
+        ),
+    )?;
+    Ok(CatalogEntry {
+        name,
+        trajectory,
+        arcs: vec![(arc_start, arc)],
+    })
+}
+
+/// Thrust-acceleration bounds of eq. (64) for the window states, m/s² (Lu §8.2).
+pub const WINDOW_THRUST_BOUNDS: (f64, f64) = (6.0, 16.0);
+
+/// The boundary state at a window centre (Lu §8.2, Fig. 9, eq. (63)–(64)).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowState {
+    /// Window centre, m (NED).
+    pub position: Vector3<f64>,
+    /// Traverse velocity `v_t` (normal to the window plane), m/s.
+    pub velocity: Vector3<f64>,
+    /// `R_t = [x_b y_b z_b]`: `y_b` along the window's long edge, `x_b` at α from `v_t`.
+    pub rotation: Matrix3<f64>,
+    /// Unit vector along the window's long edge (= `y_b`).
+    pub long_edge: Vector3<f64>,
+    /// `a_T*` of eq. (64), m/s².
+    pub thrust_accel: f64,
+    /// `a_t = g + R_t (a_T* e₁ + f_a/m)`, m/s².
+    pub acceleration: Vector3<f64>,
+}
+
+/// Window state for a window centred at `position` traversed at `velocity` (level), with the
+/// window rolled by `roll` about `velocity` (positive: its long edge rolled from the right, the
+/// level `y_b`, toward down — right wing low) and the angle of attack `alpha` at the window
+/// (`x_b` pitched up from `v_t` about `y_b`). `a_T*` minimises `‖a_t‖` within
+/// [`WINDOW_THRUST_BOUNDS`] (64); `f_a` is the Hong Hu model at that attitude and airspeed, no
+/// wind.
+pub fn window_state(
+    position: Vector3<f64>,
+    velocity: Vector3<f64>,
+    roll: f64,
+    alpha: f64,
+) -> WindowState {
+    let x0 = velocity.normalize();
+    let down = Vector3::z();
+    let y_level = down.cross(&x0).normalize();
+    let z_level = x0.cross(&y_level);
+    let (sr, cr) = roll.sin_cos();
+    let y_b = cr * y_level + sr * z_level;
+    let z0 = x0.cross(&y_b);
+    let (sa, ca) = alpha.sin_cos();
+    let x_b = ca * x0 - sa * z0;
+    let z_b = sa * x0 + ca * z0;
+    let rotation = Matrix3::from_columns(&[x_b, y_b, z_b]);
+    let attitude =
+        UnitQuaternion::from_rotation_matrix(&Rotation3::from_matrix_unchecked(rotation));
+    let aero = TailsitterAero::honghu().evaluate(
+        &velocity,
+        &attitude,
+        &Vector3::zeros(),
+        &Vector3::zeros(),
+    );
+    let g = Vector3::new(0.0, 0.0, GRAVITY);
+    let f = aero.force_body / MASS;
+    let unconstrained = -(rotation.transpose() * g + f).x;
+    let thrust_accel = unconstrained.clamp(WINDOW_THRUST_BOUNDS.0, WINDOW_THRUST_BOUNDS.1);
+    let acceleration = g + rotation * (thrust_accel * Vector3::x() + f);
+    WindowState {
+        position,
+        velocity,
+        rotation,
+        long_edge: y_b,
+        thrust_accel,
+        acceleration,
+    }
+}
+
+impl WindowState {
+    /// The window as an interior min-snap waypoint at `time`: position, velocity and
+    /// acceleration fixed, jerk and snap free.
+    pub fn waypoint(&self, time: f64) -> Waypoint {
+        Waypoint::new(time, self.position)
+            .with_velocity(self.velocity)
+            .with_acceleration(self.acceleration)
+    }
+}
+
+/// Hover time at both ends of the window examples, s.
+pub const WINDOW_HOVER: f64 = 1.0;
+/// Angle of attack at every window, rad (Lu §8.2: θ = 30°).
+pub const WINDOW_ALPHA: f64 = 30.0 * PI / 180.0;
+
+/// Single window of `window_single`: roll, speed, centre, time from the start of motion
+/// to the window, and from the window to the hover at C, and C.
+pub const WINDOW_SINGLE: WindowSpec = WindowSpec {
+    roll_deg: 20.0,
+    speed: 10.0,
+    center: [12.0, 2.0, ALTITUDE_Z],
+    time_to: 3.4,
+};
+/// Time from the window to the hover at C and C of `window_single`.
+pub const WINDOW_SINGLE_EXIT: (f64, [f64; 3]) = (3.0, [24.0, 2.0, ALTITUDE_Z]);
+
+/// The windows of `window_double`.
+pub const WINDOW_DOUBLE: [WindowSpec; 2] = [
+    WindowSpec {
+        roll_deg: 20.0,
+        speed: 8.0,
+        center: [10.0, 0.0, ALTITUDE_Z],
+        time_to: 2.2,
+    },
+    WindowSpec {
+        roll_deg: -20.0,
+        speed: 8.0,
+        center: [21.0, 2.0, ALTITUDE_Z],
+        time_to: 1.45,
+    },
+];
+/// Time from the second window to the hover at C and C of `window_double`.
+pub const WINDOW_DOUBLE_EXIT: (f64, [f64; 3]) = (3.0, [33.0, 2.0, ALTITUDE_Z]);
+
+/// One window of the window examples: traversed toward north (window plane normal north).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct WindowSpec {
+    /// Window roll φ, deg.
+    pub roll_deg: f64,
+    /// Traverse speed `‖v_t‖`, m/s.
+    pub speed: f64,
+    /// Window centre, m (NED).
+    pub center: [f64; 3],
+    /// Time from the previous waypoint (the start of motion or the previous window), s.
+    pub time_to: f64,
+}
+
+impl WindowSpec {
+    /// The boundary state (eq. (63)–(64)) of this window.
+    pub fn state(&self) -> WindowState {
+        window_state(
+            Vector3::from(self.center),
+            self.speed * Vector3::x(),
+            self.roll_deg.to_radians(),
+            WINDOW_ALPHA,
+        )
+    }
+}
+
+/// Hover → windows → hover at `exit.1`: the min-snap trajectory (order 9, jerk and snap free
+/// at the windows), with the absolute time of each window.
+fn windows(
+    windows: &[WindowSpec],
+    exit: (f64, [f64; 3]),
+) -> Result<(Trajectory, Vec<f64>), TrajectoryError> {
+    let a = origin();
+    let c = Vector3::from(exit.1);
+    let mut t = WINDOW_HOVER;
+    let mut wps = vec![Waypoint::hover(0.0, a), Waypoint::hover(t, a)];
+    let mut times = Vec::new();
+    for w in windows {
+        t += w.time_to;
+        wps.push(w.state().waypoint(t));
+        times.push(t);
+    }
+    t += exit.0;
+    wps.push(Waypoint::hover(t, c));
+    wps.push(Waypoint::hover(t + WINDOW_HOVER, c));
+    let mut trajectory = min_snap(&wps)?;
+    trajectory.initial_body_z = Some([1.0, 0.0, 0.0]);
+    Ok((trajectory, times))
+}
+
+/// Absolute times at which the window examples pass their windows, s.
+pub fn window_times(name: &str) -> Vec<f64> {
+    let specs: &[WindowSpec] = match name {
+        "window_single" => &[WINDOW_SINGLE],
+        "window_double" => &WINDOW_DOUBLE,
+        _ => &[],
+    };
+    let mut t = WINDOW_HOVER;
+    specs
+        .iter()
+        .map(|w| {
+            t += w.time_to;
+            t
+        })
+        .collect()
+}
+
+/// `window_single.json`: Lu §8.2, Fig. 9–11. Hover 1 s at A, the window B = (12, 2, −50) m
+/// 3.4 s later at 10 m/s north (roll 20°, α = 30°, `a_T* = 6` m/s², the lower bound of (64)),
+/// hover at C = (24, 2, −50) m 3 s after B, hover 1 s (8.4 s in all). Hong Hu flatness
+/// transform along it (1 ms from hover, no wind): `a_T ∈ [4.79, 15.51]` m/s²,
+/// `‖ω‖ ≤ 3.12` rad/s (179°/s); at B α = 30.00°, `y_b` on the long edge (0° error).
+pub fn window_single() -> Result<CatalogEntry, TrajectoryError> {
+    let (mut trajectory, _) = windows(&[WINDOW_SINGLE], WINDOW_SINGLE_EXIT)?;
+    let w = WINDOW_SINGLE.state();
+    trajectory.description = format!(
+        "SE(3) flight through one narrow window (Lu et al. §8.2, Fig. 9-11): hover 1 s at \
+         A = (0, 0, -50) m; min-snap (order 9) to the window centre B = (12, 2, -50) m, \
+         reached 3.4 s after the start of motion with v_t = 10 m/s toward north (window plane \
+         normal north), window roll 20 deg (body y axis along the long edge, right wing low), \
+         alpha = 30 deg (x_b pitched up from v_t), a_T* = {at:.3} m/s^2 by eq. (64) within \
+         [6, 16] m/s^2 and a_t = g + R_t (a_T* e1 + f_a/m) = [{ax:.3}, {ay:.3}, {az:.3}] \
+         m/s^2 with the Hong Hu aerodynamic force (no wind), jerk and snap free; then 3 s to \
+         hover at C = (24, 2, -50) m, hover 1 s. initial_body_z [1,0,0]. {FEAS_SINGLE}",
+        at = w.thrust_accel,
+        ax = w.acceleration.x,
+        ay = w.acceleration.y,
+        az = w.acceleration.z,
+    );
+    Ok(CatalogEntry {
+        name: "window_single",
+        trajectory,
+        arcs: vec![],
+    })
+}
+
+/// `window_double.json`: Lu §8.2, Fig. 10(b) and 12. Hover 1 s at A, window 1 at
+/// (10, 0, −50) m (roll +20°) 2.2 s after the start of motion, window 2 at (21, 2, −50) m
+/// (roll −20°) 1.45 s later, both at 8 m/s north with α = 30° and `a_T* = 6` m/s², hover at
+/// C = (33, 2, −50) m 3 s later, hover 1 s (8.65 s in all). Lu's windows are ≈1 s apart
+/// (≈8 m); at 10 m or closer this planner exceeds `a_T ≤ 16` m/s² or 200°/s, so they are
+/// 11 m apart here. Flatness transform along it (1 ms from hover, no wind):
+/// `a_T ∈ [4.73, 15.66]` m/s², `‖ω‖ ≤ 3.36` rad/s (193°/s); α = 30.00° at both windows.
+pub fn window_double() -> Result<CatalogEntry, TrajectoryError> {
+    let (mut trajectory, _) = windows(&WINDOW_DOUBLE, WINDOW_DOUBLE_EXIT)?;
+    let [w1, w2] = WINDOW_DOUBLE.map(|w| w.state());
+    trajectory.description = format!(
+        "SE(3) flight through two consecutive narrow windows (Lu et al. §8.2, Fig. 10(b) and \
+         12): hover 1 s at A = (0, 0, -50) m; min-snap (order 9) through window 1 at \
+         (10, 0, -50) m, roll +20 deg, 2.2 s after the start of motion, and window 2 at \
+         (21, 2, -50) m, roll -20 deg, 1.45 s later (11 m: Lu's windows are about 1 s \
+         apart; 10 m or closer exceeds the a_T or rate bounds with these boundary states); both traversed at 8 m/s toward north with \
+         alpha = 30 deg, a_T* by eq. (64) within [6, 16] m/s^2 ({at1:.3} and {at2:.3} \
+         m/s^2), a_t = g + R_t (a_T* e1 + f_a/m) with the Hong Hu aerodynamic force (no \
+         wind), jerk and snap free; then 3 s to hover at C = (33, 2, -50) m, hover 1 s. \
+         initial_body_z [1,0,0]. {FEAS_DOUBLE}",
+        at1 = w1.thrust_accel,
+        at2 = w2.thrust_accel,
+    );
+    Ok(CatalogEntry {
+        name: "window_double",
+        trajectory,
+        arcs: vec![],
+    })
+}
+
+/// Feasibility figures of `window_single` (checked by the tests).
+const FEAS_SINGLE: &str = "Hong Hu flatness transform (no wind, 1 ms steps from hover): a_T \
+     from 4.79 m/s^2 (t = 4.61 s) to 15.51 m/s^2 (t = 5.43 s), |omega| at most 3.12 rad/s \
+     (179 deg/s, t = 4.74 s), within [0.5, 16] m/s^2 and 200 deg/s; at the window (t = 4.4 s) \
+     alpha = 30.00 deg, roll 20.00 deg, a_T = 6.00 m/s^2.";
+/// Feasibility figures of `window_double` (checked by the tests).
+const FEAS_DOUBLE: &str = "Hong Hu flatness transform (no wind, 1 ms steps from hover): a_T \
+     from 4.73 m/s^2 (t = 4.87 s) to 15.66 m/s^2 (t = 5.74 s), |omega| at most 3.36 rad/s \
+     (193 deg/s, t = 3.39 s), within [0.5, 16] m/s^2 and 200 deg/s; at the windows \
+     (t = 3.2 s and 4.65 s) alpha = 30.00 deg, roll +20.00 and -20.00 deg, a_T = 6.00 m/s^2.";
+
+/// Range of the flatness transform's inputs along a trajectory (see [`flatness_summary`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct FlatnessSummary {
+    /// Smallest `a_T`, m/s², and when.
+    pub min_thrust_accel: (f64, f64),
+    /// Largest `a_T`, m/s², and when.
+    pub max_thrust_accel: (f64, f64),
+    /// Largest `‖ω‖`, rad/s, and when.
+    pub max_angular_rate: (f64, f64),
+}
+
+/// Steps the Hong Hu flatness transform (no wind) along `trajectory` every `dt` s from a
+/// [`Memory::hover`] seeded with its `initial_body_z`, and reports the range of `a_T` and
+/// `‖ω‖`. Errors with the time of the first sample the transform rejects.
+pub fn flatness_summary(
+    trajectory: &Trajectory,
+    dt: f64,
+) -> Result<FlatnessSummary, (f64, FlatnessError)> {
+    let flat = Flatness::honghu();
+    let mut memory = Memory::hover(trajectory.initial_body_z_or_default());
+    let wind = Vector3::zeros();
+    let t0 = trajectory.start_time;
+    let t1 = trajectory.end_time();
+    let n = ((t1 - t0) / dt).ceil().max(1.0) as usize;
+    let mut s = FlatnessSummary {
+        min_thrust_accel: (f64::INFINITY, t0),
+        max_thrust_accel: (f64::NEG_INFINITY, t0),
+        max_angular_rate: (0.0, t0),
+    };
+    for i in 0..=n {
+        let t = (t0 + i as f64 * dt).min(t1);
+        let r = flat
+            .transform(&trajectory.evaluate(t), &wind, &mut memory)
+            .map_err(|e| (t, e))?;
+        if r.thrust_accel < s.min_thrust_accel.0 {
+            s.min_thrust_accel = (r.thrust_accel, t);
+        }
+        if r.thrust_accel > s.max_thrust_accel.0 {
+            s.max_thrust_accel = (r.thrust_accel, t);
+        }
+        let w = r.angular_velocity.norm();
+        if w > s.max_angular_rate.0 {
+            s.max_angular_rate = (w, t);
+        }
+    }
+    Ok(s)
 }
 
 /// Sampled kinematics of a trajectory (for the catalog's report and tests).

@@ -13,6 +13,11 @@ pub enum VarType {
     String,
 }
 
+/// No variable at this value reference (in [`Description`]'s dense tables).
+const NONE: u32 = u32::MAX;
+/// Largest value reference a unit may declare.
+const MAX_VR: Vr = 65_535;
+
 /// The compiled declaration of a unit, shared (read-only) by all its instances.
 #[derive(Debug)]
 pub struct Description {
@@ -20,6 +25,10 @@ pub struct Description {
     pub guid: String,
     /// (type, value reference) → index into `info.variables`.
     lookup: HashMap<(VarType, Vr), usize>,
+    /// The same per type as a dense table indexed by value reference (`NONE` where there is no
+    /// variable): the get/set path of a unit with hundreds of connectors (the MPC preview) is a
+    /// few array reads per value, not a hash per value.
+    dense: [Vec<u32>; 4],
     /// Value references of the continuous states, in state order.
     pub states: Vec<Vr>,
     /// Value references of the state derivatives, in the same order.
@@ -53,6 +62,12 @@ impl Description {
                     v.type_name(),
                     v.vr,
                     v.name
+                ));
+            }
+            if v.vr > MAX_VR {
+                return Err(format!(
+                    "'{}': value reference {} above {MAX_VR} (the lookup tables are dense)",
+                    v.name, v.vr
                 ));
             }
             if v.description.is_empty() {
@@ -116,10 +131,19 @@ impl Description {
             }
         }
         let guid = guid(&info);
+        let mut dense: [Vec<u32>; 4] = Default::default();
+        for (&(ty, vr), &i) in &lookup {
+            let table = &mut dense[ty as usize];
+            if table.len() <= vr as usize {
+                table.resize(vr as usize + 1, NONE);
+            }
+            table[vr as usize] = i as u32;
+        }
         let mut d = Description {
             info,
             guid,
             lookup,
+            dense,
             states,
             derivatives,
             state_nominals,
@@ -131,7 +155,10 @@ impl Description {
 
     /// The variable of `ty` at `vr`.
     pub fn variable(&self, ty: VarType, vr: Vr) -> Option<&Variable> {
-        self.lookup.get(&(ty, vr)).map(|&i| &self.info.variables[i])
+        match self.dense[ty as usize].get(vr as usize) {
+            Some(&i) if i != NONE => Some(&self.info.variables[i as usize]),
+            _ => None,
+        }
     }
 
     pub fn model_description_xml(&self) -> &str {

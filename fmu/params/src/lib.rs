@@ -56,6 +56,8 @@ pub mod aero {
             .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).describe("Roll damping derivative C_lp (per unit p b / 2V)"))
             .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).describe("Pitch damping derivative C_mq (per unit q c / 2V)"))
             .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).describe("Yaw damping derivative C_nr (per unit r b / 2V)"))
+            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_L of the table (model mismatch; nominal plant 1.10, DESIGN.md 9)"))
+            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_D of the table (model mismatch; nominal plant 1.15, DESIGN.md 9)"))
             .var(string("coefficient_table", base + 10, DEFAULT_TABLE).describe("Coefficient table CSV (alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn): a file in resources/, an absolute path or a file:// URI"))
             .resource(DEFAULT_TABLE, vtol_models::tailsitter_aero::HONGHU_TABLE_CSV.as_bytes())
     }
@@ -78,6 +80,14 @@ pub mod aero {
             .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
         let table = AeroTable::from_csv(&text)
             .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
+        let (lift, drag) = (v.real(base + 7), v.real(base + 8));
+        let table = if (lift, drag) == (1.0, 1.0) {
+            table
+        } else {
+            table
+                .scaled(lift, drag)
+                .map_err(|e| Error::new(format!("lift_scale/drag_scale: {e}")))?
+        };
         Ok(TailsitterAero { params, table })
     }
 }
@@ -88,7 +98,7 @@ pub mod trajectory {
     use super::*;
 
     /// examples/trajectories/, shipped in every unit that plays a trajectory.
-    pub const SHIPPED: [(&str, &str); 7] = [
+    pub const SHIPPED: [(&str, &str); 18] = [
         (
             "transition_18ms.json",
             include_str!("../../../examples/trajectories/transition_18ms.json"),
@@ -116,6 +126,50 @@ pub mod trajectory {
         (
             "loop.json",
             include_str!("../../../examples/trajectories/loop.json"),
+        ),
+        (
+            "level_5ms.json",
+            include_str!("../../../examples/trajectories/level_5ms.json"),
+        ),
+        (
+            "level_8ms.json",
+            include_str!("../../../examples/trajectories/level_8ms.json"),
+        ),
+        (
+            "level_12ms.json",
+            include_str!("../../../examples/trajectories/level_12ms.json"),
+        ),
+        (
+            "level_15ms.json",
+            include_str!("../../../examples/trajectories/level_15ms.json"),
+        ),
+        (
+            "level_18ms.json",
+            include_str!("../../../examples/trajectories/level_18ms.json"),
+        ),
+        (
+            "level_20ms.json",
+            include_str!("../../../examples/trajectories/level_20ms.json"),
+        ),
+        (
+            "loiter_8ms.json",
+            include_str!("../../../examples/trajectories/loiter_8ms.json"),
+        ),
+        (
+            "loiter_12ms.json",
+            include_str!("../../../examples/trajectories/loiter_12ms.json"),
+        ),
+        (
+            "loiter_18ms.json",
+            include_str!("../../../examples/trajectories/loiter_18ms.json"),
+        ),
+        (
+            "window_single.json",
+            include_str!("../../../examples/trajectories/window_single.json"),
+        ),
+        (
+            "window_double.json",
+            include_str!("../../../examples/trajectories/window_double.json"),
         ),
     ];
 

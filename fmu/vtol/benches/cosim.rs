@@ -1,3 +1,8 @@
+//! `cosim/mpc_loop` and `cosim/mpc_level_18ms`: the closed loop of issue 4 (tailsitter_mpc.ssd,
+//! 8 FMUs, 242 connections, 1 ms step), the whole scenario `mpc_loop_ideal.toml` (11.8 s) and
+//! `mpc_level_18ms_ideal.toml` (35.6 s), timed the same way; realtime factor = simulated
+//! time / reported time.
+//!
 //! `cosim/plant_1s`: the tail-sitter plant system (dynamics, aero, wind; 22 connections), one
 //! simulated second at a 1 ms communication step, Gauss-Seidel.
 //!
@@ -11,7 +16,74 @@
 use std::path::PathBuf;
 
 use criterion::{BatchSize, Criterion, criterion_group, criterion_main};
-use vtol::{Options, Simulation, System};
+use vtol::{Options, Scenario, Simulation, System};
+
+/// The system and options of a scenario file of examples/scenarios/.
+fn scenario(name: &str) -> Option<(System, Options)> {
+    let file = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+        .join("../../examples/scenarios")
+        .join(name);
+    let load = || -> vtol::Result<(System, Options)> {
+        let s = Scenario::load(&file)?;
+        let system = System::load(s.system_path())?;
+        let (start_values, _) = s.start_values(&system, &[])?;
+        let options = Options {
+            start_time: s.start_time,
+            stop_time: s.stop_time,
+            step: s.step,
+            record_every: s.record_every.unwrap_or(1),
+            start_values,
+            ..Default::default()
+        };
+        Ok((system, options))
+    };
+    match load() {
+        Ok(x) => Some(x),
+        Err(e) => {
+            eprintln!("{name} skipped: {e}");
+            None
+        }
+    }
+}
+
+fn bench_scenario(c: &mut Criterion, id: &str, file: &str) {
+    let Some((system, options)) = scenario(file) else {
+        return;
+    };
+    let run = Simulation::new(&system, &options)
+        .expect("instantiate")
+        .run();
+    assert!(run.completed(), "{file}: {:?}", run.error);
+    eprintln!(
+        "cosim/{id}: {:.1} s simulated, loop {:.2} µs per step ({:.0}x real time)",
+        run.stop_time - run.start_time,
+        run.wall_time.as_secs_f64() * 1e6 / run.steps as f64,
+        run.realtime_factor(),
+    );
+    let mut group = c.benchmark_group("cosim");
+    group.sample_size(10);
+    group.bench_function(id, |b| {
+        b.iter_batched(
+            || {
+                let mut sim = Simulation::new(&system, &options).expect("instantiate");
+                sim.initialize().expect("initialize");
+                sim
+            },
+            |mut sim| {
+                let run = sim.run();
+                assert!(run.completed());
+                (sim, run)
+            },
+            BatchSize::PerIteration,
+        )
+    });
+    group.finish();
+}
+
+fn closed_loop(c: &mut Criterion) {
+    bench_scenario(c, "mpc_loop", "mpc_loop_ideal.toml");
+    bench_scenario(c, "mpc_level_18ms", "mpc_level_18ms_ideal.toml");
+}
 
 fn plant_system() -> Option<System> {
     let ssd = PathBuf::from(env!("CARGO_MANIFEST_DIR"))
@@ -75,5 +147,5 @@ fn bench(c: &mut Criterion) {
     group.finish();
 }
 
-criterion_group!(benches, bench);
+criterion_group!(benches, bench, closed_loop);
 criterion_main!(benches);

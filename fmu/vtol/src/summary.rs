@@ -208,15 +208,35 @@ pub fn metrics(rec: &Recording, reference: &Reference) -> Option<Metrics> {
     })
 }
 
-/// RMS of the first `*.sideslip` column, in degrees.
+/// Airspeed from which sideslip counts, m/s: the slowest level flight of Lu et al. §8.3.1.
+/// Below it (hover, the start of a transition) β is the direction of a small relative wind,
+/// not a flight-path error.
+pub const SIDESLIP_MIN_AIRSPEED: f64 = 5.0;
+
+/// RMS of the first `*.sideslip` column, in degrees, over the rows where the same
+/// component's `airspeed` is at least [`SIDESLIP_MIN_AIRSPEED`] (all rows if it has none);
+/// `None` if no row qualifies.
 pub fn sideslip_rms_deg(rec: &Recording) -> Option<f64> {
     if rec.is_empty() {
         return None;
     }
     let c = rec.names().iter().position(|n| n.ends_with(".sideslip"))?;
-    let col = rec.column_at(c);
-    let s2: f64 = col.iter().map(|x| x * x).sum();
-    Some((s2 / col.len() as f64).sqrt().to_degrees())
+    let component = &rec.names()[c][..rec.names()[c].len() - ".sideslip".len()];
+    let beta = rec.column_at(c);
+    let airspeed = rec
+        .column_index(&format!("{component}.airspeed"))
+        .map(|a| rec.column_at(a));
+    let (mut s2, mut n) = (0.0, 0usize);
+    for (i, b) in beta.iter().enumerate() {
+        if airspeed
+            .as_ref()
+            .is_none_or(|v| v[i] >= SIDESLIP_MIN_AIRSPEED)
+        {
+            s2 += b * b;
+            n += 1;
+        }
+    }
+    (n > 0).then(|| (s2 / n as f64).sqrt().to_degrees())
 }
 
 /// A reference from the recording's own first row: initial velocity and attitude held.

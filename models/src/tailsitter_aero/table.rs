@@ -505,6 +505,17 @@ impl AeroTable {
     }
 
     /// The raw grid (degrees and coefficients) this table was built from.
+    /// The table with C_L and C_D multiplied by `lift` and `drag` (every grid value, so the
+    /// spline scales exactly): the model mismatch of DESIGN.md §9 (C_L +10 %, C_D +15 %).
+    pub fn scaled(&self, lift: f64, drag: f64) -> Result<Self, AeroError> {
+        let mut data = self.data.clone();
+        for c in &mut data.coefficients {
+            c[0] *= lift;
+            c[1] *= drag;
+        }
+        AeroTable::from_grid(data)
+    }
+
     pub fn data(&self) -> &AeroTableData {
         &self.data
     }

@@ -8,7 +8,7 @@ use fmu_export::{
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use vtol_models::rigid_body::RigidBodyState;
-use vtol_models::sensors::{self, SensorParams};
+use vtol_models::sensors::{Sensor, SensorParams};
 
 const POSITION: Vr = 0;
 const VELOCITY: Vr = 3;
@@ -21,6 +21,7 @@ const ATTITUDE_STD: Vr = 42;
 const ANGULAR_VELOCITY_STD: Vr = 43;
 const SEED: Vr = 44;
 const SAMPLE_PERIOD: Vr = 45;
+const CORRELATION_TIME: Vr = 46;
 
 const NED: &[&str] = &["north", "east", "down"];
 const XYZ: &[&str] = &["x", "y", "z"];
@@ -28,7 +29,7 @@ const WXYZ: &[&str] = &["w", "x", "y", "z"];
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Sensors {
-    params: SensorParams,
+    sensor: Sensor,
     clock: SampleClock,
     warned_zero_attitude: bool,
 }
@@ -52,6 +53,7 @@ impl Unit for Sensors {
             .var(real("angular_velocity_std", ANGULAR_VELOCITY_STD, "rad/s").parameter().start(0.0).min(0.0).display_unit("deg/s").describe("Body-rate noise sigma per axis (nominal 0.5 deg/s)"))
             .var(integer("seed", SEED, 1).min(0.0).describe("Noise seed: same seed, same noise"))
             .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).min(1e-6).describe("Sample period of the measurement"))
+            .var(real("correlation_time", CORRELATION_TIME, "s").parameter().start(0.0).min(0.0).describe("Correlation time of the noise (first-order Gauss-Markov, the error of a state estimate); 0 = white"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -62,10 +64,12 @@ impl Unit for Sensors {
             attitude_std: v.real(ATTITUDE_STD),
             angular_velocity_std: v.real(ANGULAR_VELOCITY_STD),
             seed: v.integer(SEED) as u64,
+            correlation_time: v.real(CORRELATION_TIME),
         };
-        params.validate().map_err(|e| Error::new(e.to_string()))?;
+        let sensor =
+            Sensor::new(params, v.real(SAMPLE_PERIOD)).map_err(|e| Error::new(e.to_string()))?;
         Ok(Sensors {
-            params,
+            sensor,
             clock: SampleClock::new(setup.start_time, v.real(SAMPLE_PERIOD)),
             warned_zero_attitude: false,
         })
@@ -99,7 +103,7 @@ impl Sensors {
             attitude,
             angular_velocity: Vector3::from(v.array::<3>(ANGULAR_VELOCITY)),
         };
-        let m = sensors::measure(&self.params, self.clock.samples(), &truth);
+        let m = self.sensor.measure(self.clock.samples(), &truth);
         let q = m.attitude.quaternion();
         v.set_array(OUT, m.position.as_slice());
         v.set_array(OUT + 3, m.velocity.as_slice());
