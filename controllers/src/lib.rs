@@ -4,6 +4,7 @@
 //! in `vtol-models` (DESIGN.md §3): world NED, body FRD with `x_b` the thrust axis, Hamilton
 //! quaternions rotating body vectors into the world, SI units.
 
+pub mod annular;
 pub mod flatness;
 pub mod mpc;
 pub mod rate;

@@ -5,6 +5,7 @@
 //! the nose and thrust axis, attitude as a Hamilton unit quaternion rotating body vectors into
 //! world coordinates (`R = [x_b y_b z_b]`), SI units, angles in rad.
 
+pub mod annular;
 pub mod honghu;
 pub mod propulsion;
 pub mod rigid_body;

@@ -7,7 +7,7 @@ use fmi::traits::FmiImport;
 use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
-pub const UNITS: [&str; 9] = [
+pub const UNITS: [&str; 12] = [
     "tailsitter_dynamics",
     "tailsitter_aero",
     "wind",
@@ -17,6 +17,9 @@ pub const UNITS: [&str; 9] = [
     "rate_controller",
     "sensors",
     "mpc",
+    "annular_dynamics",
+    "annular_wing_aero",
+    "annular_propellers",
 ];
 
 pub fn workspace() -> PathBuf {

@@ -538,6 +538,17 @@ fn unit_base(u: &str) -> Option<(XBaseUnit, &'static [(&'static str, f64)])> {
             &[],
         ),
         "A" => (XBaseUnit { a: Some(1), ..b }, &[]),
+        // Motor torque / back-EMF constant, N·m/A = V·s/rad.
+        "N.m/A" => (
+            XBaseUnit {
+                kg: Some(1),
+                m: Some(2),
+                s: Some(-2),
+                a: Some(-1),
+                ..b
+            },
+            &[],
+        ),
         "Ohm" => (
             XBaseUnit {
                 kg: Some(1),
