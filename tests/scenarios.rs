@@ -195,6 +195,50 @@ fn closed_loop_recovers_from_a_1_m_20_degree_offset() {
     assert!(last_second < 0.3 * first_second);
 }
 
+/// Issue 5 through the nine annular-wing FMUs: the sec. 5 straight line ideal (<= 3 cm) and as
+/// flown there (2 m/s wind, gust to 5 m/s, coloured noise on: RMS <= 0.3 m, max <= 1 m, tilt
+/// spanning roughly 0-80 deg as in Fig. 19).
+#[test]
+fn annular_wing_flies_the_section_5_straight_line() {
+    let s = fly("annular_straight_line_ideal.toml");
+    assert!(
+        s.position_rms_m.unwrap() <= 0.03,
+        "ideal {:?}",
+        s.position_rms_m
+    );
+    let out = tempfile::tempdir().unwrap();
+    let report = run(&RunRequest {
+        target: PathBuf::from(env!("CARGO_MANIFEST_DIR"))
+            .join("examples/scenarios/annular_straight_line_section5.toml"),
+        out_dir: Some(out.path().to_path_buf()),
+        stop_time: None,
+        step: None,
+        algorithm: None,
+        record_every: None,
+        set: vec![],
+        no_plot: true,
+    })
+    .expect("run");
+    let s = &report.summary;
+    assert!(
+        s.completed && s.position_rms_m.unwrap() <= 0.3,
+        "{:?}",
+        s.position_rms_m
+    );
+    assert!(s.position_max_m.unwrap() <= 1.0, "{:?}", s.position_max_m);
+    let rec = report.run.expect("ran").recording;
+    let tilt = rec.column_at(rec.column_index("dynamics.tilt").unwrap());
+    let (lo, hi) = tilt
+        .iter()
+        .fold((f64::MAX, f64::MIN), |(a, b), &x| (a.min(x), b.max(x)));
+    assert!(
+        lo.to_degrees() < 5.0 && hi.to_degrees() > 75.0,
+        "tilt {:.1}-{:.1} deg",
+        lo.to_degrees(),
+        hi.to_degrees()
+    );
+}
+
 #[test]
 fn report_flies_every_scenario_and_tabulates_them() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios");

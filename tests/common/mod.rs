@@ -7,7 +7,7 @@ use fmi::traits::FmiImport;
 use std::path::PathBuf;
 use std::sync::{Mutex, OnceLock};
 
-pub const UNITS: [&str; 12] = [
+pub const UNITS: [&str; 17] = [
     "tailsitter_dynamics",
     "tailsitter_aero",
     "wind",
@@ -20,6 +20,11 @@ pub const UNITS: [&str; 12] = [
     "annular_dynamics",
     "annular_wing_aero",
     "annular_propellers",
+    "annular_position_control",
+    "annular_attitude_control",
+    "annular_inner_allocation",
+    "annular_motor_control",
+    "harmonic_jerk_trajectory",
 ];
 
 pub fn workspace() -> PathBuf {

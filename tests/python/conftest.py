@@ -14,7 +14,7 @@ ROOT = Path(__file__).resolve().parents[2]
 TARGET = Path(os.environ.get("CARGO_TARGET_DIR", ROOT / "target"))
 FMU_DIR = TARGET / "fmu"
 SSP_DIR = TARGET / "ssp"
-UNITS = ["tailsitter_dynamics", "tailsitter_aero", "wind", "trajectory", "flatness", "tailsitter_propulsion", "rate_controller", "sensors", "mpc", "annular_dynamics", "annular_wing_aero", "annular_propellers"]
+UNITS = ["tailsitter_dynamics", "tailsitter_aero", "wind", "trajectory", "flatness", "tailsitter_propulsion", "rate_controller", "sensors", "mpc", "annular_dynamics", "annular_wing_aero", "annular_propellers", "annular_position_control", "annular_attitude_control", "annular_inner_allocation", "annular_motor_control", "harmonic_jerk_trajectory"]
 
 
 def fmu(unit: str) -> str:

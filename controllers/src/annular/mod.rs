@@ -34,6 +34,7 @@
 //! commanded force outside the reachable set of (41) as [`AnnularError::OutOfReach`].
 
 pub mod attitude;
+pub mod cascade;
 pub mod feedforward;
 pub mod inner_allocation;
 pub mod motor;

@@ -140,7 +140,7 @@ impl Unit for Dynamics {
         .var(real("wing_force", WING_FORCE, "N").input().vector(3).components(XYZ).describe("Wing force F_W^B from annular_wing_aero, body frame; added to 'force' (leave 0 if 'force' carries the total)"))
         .var(real("wing_moment", WING_MOMENT, "N.m").input().vector(3).components(XYZ).describe("Wing moment M_W^B about the centre of mass from annular_wing_aero, body frame; added to 'moment'"))
         .var(real("rotor_torque", ROTOR_TORQUE, "N.m").input().starts(&[q_h; 4]).components(ROTORS).describe("Aerodynamic drag torque Q_i = |M_PQ| on each rotor, opposing its rotation (the load of eq. (9); from annular_propellers; default: hover)"))
-        .var(real("position", POSITION, "m").state_output().vector(3).components(NED).nominal(10.0).describe("Position p_B/I, world NED; start value = initial position"))
+        .var(real("position", POSITION, "m").state_output().starts(&[0.0, 0.0, -10.0]).components(NED).nominal(10.0).describe("Position p_B/I, world NED; start value = initial position (default: 10 m altitude, where harmonic_jerk_trajectory starts)"))
         .var(real("velocity", VELOCITY, "m/s").state_output().vector(3).components(NED).nominal(10.0).describe("Velocity v_B/I, world NED; start value = initial velocity"))
         .var(real("attitude", ATTITUDE, "1").state_output().starts(&[0.0, 1.0, 0.0, 0.0]).components(WXYZ).describe("Attitude quaternion (w, x, y, z), Hamilton, body to world NED; start value = initial attitude (default: hover, k_B up = half turn about x)"))
         .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").state_output().vector(3).components(XYZ).display_unit("deg/s").describe("Body angular velocity omega_B/I, body frame; start value = initial rate"))

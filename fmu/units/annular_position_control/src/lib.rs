@@ -1,0 +1,427 @@
+//! `annular_position_control`: the outer loop of the annular-wing cascade of Gill & D'Andrea
+//! (2020), Fig. 10 (`vtol_controllers::annular`): the position PID (36), the outer control
+//! allocation (37)–(43) from the commanded acceleration to the collective thrust and the
+//! commanded attitude (Newton on (42), warm-started), and the feed-forward body rates of §3.4
+//! (the same allocation run on the reference acceleration gives the reference attitude,
+//! differentiated backwards on SO(3)).
+//!
+//! Sampled at `sample_period` (500 Hz by default, the paper's fast thread); the outputs are
+//! held between samples (Co-Simulation samples inside `doStep`, Model Exchange announces time
+//! events). Each sample uses `dt = sample_period`, also the first one (at the start time),
+//! whose feed-forward rates are zero (nothing to difference yet).
+//!
+//! A commanded force outside the reach of (41) (Fig. 12) is not an error: the last good
+//! command is held, `allocation_status` reports it, the PID integrator is frozen on the next
+//! sample, and a warning is logged once. Likewise a reference force out of reach holds the
+//! reference attitude and rates (that sample is then missing from the backward differences:
+//! the next rate is formed over one period from the last good reference attitude).
+//!
+//! The paper gives no gains. The defaults are the library's: a triple pole at −2 rad/s
+//! (`k_pp = 12 1/s²`, `k_pi = 8 1/s³`, `k_pd = 6 1/s`). The export layer's unit table has no
+//! 1/s² or 1/s³, so `k_pp` and `k_pi` are given by their roots: `k_pp = kp_frequency²`,
+//! `k_pi = ki_frequency³` (both in 1/s); likewise the integrator bound (m·s in the library) is
+//! given as the bound on the integral *term*, `max_integral_accel = k_pi · integral_limit`.
+//!
+//! # Value references
+//! | vr | variable | causality |
+//! |---|---|---|
+//! | 0–2 | `position_ref[3]` m, NED | input |
+//! | 3–5 | `velocity_ref[3]` m/s, NED | input |
+//! | 6–8 | `acceleration_ref[3]` m/s², NED | input |
+//! | 9 | `heading_ref` rad (twist ψ_ref) | input |
+//! | 10–12 | `position[3]` m, NED | input |
+//! | 13–15 | `velocity[3]` m/s, NED | input |
+//! | 20–23 | `attitude_cmd[4]` (w, x, y, z), body → NED | discrete output |
+//! | 24 | `thrust_cmd` N | discrete output |
+//! | 25–27 | `angular_velocity_ref[3]` rad/s, body of B_ref | discrete output |
+//! | 28–30 | `angular_acceleration_ref[3]` rad/s², body of B_ref | discrete output |
+//! | 31 | `angle_of_attack_cmd` rad | discrete output |
+//! | 32 | `airspeed` m/s (‖v_ref‖) | discrete output |
+//! | 33–36 | `attitude_ref[4]` (w, x, y, z), reference attitude B_ref | discrete output |
+//! | 37–39 | `acceleration_cmd[3]` m/s², NED, eq. (36) | discrete output |
+//! | 40 | `allocation_iterations` (Integer) | discrete output |
+//! | 41 | `allocation_status` (Integer, see [`STATUS_OK`] …) | discrete output |
+//! | 50 | `sample_period` s | parameter |
+//! | 51 | `kp_frequency` 1/s (`k_pp = kp_frequency²`) | parameter |
+//! | 52 | `ki_frequency` 1/s (`k_pi = ki_frequency³`) | parameter |
+//! | 53 | `kd` 1/s | parameter |
+//! | 54 | `max_integral_accel` m/s² | parameter |
+//! | 55 | `max_feedback_accel` m/s² | parameter |
+//! | 56 | `vehicle` (Integer: 0 white, 1 blue wing fit) | parameter |
+//! | 57 | `mass` kg | parameter |
+//! | 58 | `air_density` kg/m³ | parameter |
+//! | 59 | `max_thrust` N | parameter |
+//! | 60 | `allocation_tolerance` N | parameter |
+//! | 61 | `allocation_max_iterations` (Integer) | parameter |
+//! | 62–64 | `gravity[3]` m/s², NED | parameter |
+
+use fmu_export::{
+    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
+};
+use nalgebra::{UnitQuaternion, Vector3};
+use serde::{Deserialize, Serialize};
+use vtol_controllers::annular::outer_allocation::{
+    OuterAllocation, OuterAllocationParams, OuterInputs,
+};
+use vtol_controllers::annular::position::{PositionController, PositionInputs, PositionParams};
+use vtol_controllers::annular::{AnnularError, feedforward::FeedForwardRates, hover_attitude};
+use vtol_models::annular::AnnularParams;
+
+pub const POSITION_REF: Vr = 0;
+pub const VELOCITY_REF: Vr = 3;
+pub const ACCELERATION_REF: Vr = 6;
+pub const HEADING_REF: Vr = 9;
+pub const POSITION: Vr = 10;
+pub const VELOCITY: Vr = 13;
+pub const ATTITUDE_CMD: Vr = 20;
+pub const THRUST_CMD: Vr = 24;
+pub const ANGULAR_VELOCITY_REF: Vr = 25;
+pub const ANGULAR_ACCELERATION_REF: Vr = 28;
+pub const ANGLE_OF_ATTACK_CMD: Vr = 31;
+pub const AIRSPEED: Vr = 32;
+pub const ATTITUDE_REF: Vr = 33;
+pub const ACCELERATION_CMD: Vr = 37;
+/// Integer.
+pub const ALLOCATION_ITERATIONS: Vr = 40;
+/// Integer.
+pub const ALLOCATION_STATUS: Vr = 41;
+pub const SAMPLE_PERIOD: Vr = 50;
+pub const KP_FREQUENCY: Vr = 51;
+pub const KI_FREQUENCY: Vr = 52;
+pub const KD: Vr = 53;
+pub const MAX_INTEGRAL_ACCEL: Vr = 54;
+pub const MAX_FEEDBACK_ACCEL: Vr = 55;
+/// Integer.
+pub const VEHICLE: Vr = 56;
+pub const MASS: Vr = 57;
+pub const AIR_DENSITY: Vr = 58;
+pub const MAX_THRUST: Vr = 59;
+pub const ALLOCATION_TOLERANCE: Vr = 60;
+/// Integer.
+pub const ALLOCATION_MAX_ITERATIONS: Vr = 61;
+pub const GRAVITY: Vr = 62;
+
+/// `allocation_status`: both allocations solved.
+pub const STATUS_OK: i32 = 0;
+/// The commanded force is out of reach of (41): command held, integrator frozen next sample.
+pub const STATUS_OUT_OF_REACH: i32 = 1;
+/// The reference force (on `a_ref`) is out of reach: reference attitude and rates held.
+pub const STATUS_REFERENCE_OUT_OF_REACH: i32 = 2;
+/// Any other failure (an input so large that (36) overflows): everything held.
+pub const STATUS_FAILED: i32 = 3;
+
+/// Default sample period, s (500 Hz).
+pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
+
+const XYZ: &[&str] = &["x", "y", "z"];
+const NED: &[&str] = &["north", "east", "down"];
+const WXYZ: &[&str] = &["w", "x", "y", "z"];
+
+/// The vehicle selected by `vehicle` (0 white, 1 blue).
+pub fn vehicle(index: i32) -> Result<AnnularParams, Error> {
+    match index {
+        0 => Ok(AnnularParams::white()),
+        1 => Ok(AnnularParams::blue()),
+        other => Err(Error::new(format!(
+            "parameter 'vehicle' = {other}: must be 0 (white) or 1 (blue)"
+        ))),
+    }
+}
+
+/// The library's position gains from the FMU parameters (see the module notes).
+pub fn position_params(v: &Values) -> Result<PositionParams, Error> {
+    let (fp, fi, kd) = (v.real(KP_FREQUENCY), v.real(KI_FREQUENCY), v.real(KD));
+    let max_int = v.real(MAX_INTEGRAL_ACCEL);
+    for (name, x) in [
+        ("kp_frequency", fp),
+        ("ki_frequency", fi),
+        ("kd", kd),
+        ("max_integral_accel", max_int),
+    ] {
+        if !(x.is_finite() && x >= 0.0) {
+            return Err(Error::new(format!(
+                "parameter '{name}' = {x}: must be finite and >= 0"
+            )));
+        }
+    }
+    let ki = fi * fi * fi;
+    let max_fb = v.real(MAX_FEEDBACK_ACCEL);
+    if max_fb.is_nan() || max_fb <= 0.0 {
+        return Err(Error::new(format!(
+            "parameter 'max_feedback_accel' = {max_fb}: must be > 0 (may be infinite)"
+        )));
+    }
+    let p = PositionParams {
+        kp: fp * fp,
+        ki,
+        kd,
+        integral_limit: if ki > 0.0 { max_int / ki } else { 0.0 },
+        max_feedback_accel: max_fb,
+    };
+    p.validate().map_err(|e| lib_error(&e))?;
+    Ok(p)
+}
+
+/// The library's outer-allocation parameters from the FMU parameters.
+pub fn allocation_params(v: &Values) -> Result<OuterAllocationParams, Error> {
+    let mut veh = vehicle(v.integer(VEHICLE))?;
+    veh.mass = v.real(MASS);
+    veh.air_density = v.real(AIR_DENSITY);
+    veh.gravity = Vector3::from(v.array::<3>(GRAVITY));
+    let iterations = v.integer(ALLOCATION_MAX_ITERATIONS);
+    if iterations < 1 {
+        return Err(Error::new(format!(
+            "parameter 'allocation_max_iterations' = {iterations}: must be >= 1"
+        )));
+    }
+    let p = OuterAllocationParams {
+        max_thrust: v.real(MAX_THRUST),
+        tolerance: v.real(ALLOCATION_TOLERANCE),
+        max_iterations: iterations as usize,
+        ..OuterAllocationParams::from_vehicle(&veh)
+    };
+    p.validate().map_err(|e| lib_error(&e))?;
+    Ok(p)
+}
+
+/// A library error as an FMU error, the parameter named as the FMU names it.
+fn lib_error(e: &AnnularError) -> Error {
+    if let AnnularError::InvalidParameter {
+        name,
+        value,
+        reason,
+    } = e
+    {
+        let fmu = match *name {
+            "tolerance" => "allocation_tolerance",
+            "max_iterations" => "allocation_max_iterations",
+            "kp" => "kp_frequency",
+            "ki" => "ki_frequency",
+            "integral_limit" => "max_integral_accel",
+            n => n,
+        };
+        return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
+    }
+    Error::new(e.to_string().replace('`', "'"))
+}
+
+fn write_quat(v: &mut Values, vr: Vr, q: &UnitQuaternion<f64>) {
+    let q = q.quaternion();
+    v.set_array(vr, &[q.w, q.i, q.j, q.k]);
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct PositionControl {
+    position: PositionController,
+    /// Allocation of the commanded acceleration (36): thrust and commanded attitude.
+    command: OuterAllocation,
+    /// Allocation of the reference acceleration: the reference attitude of §3.4.
+    reference: OuterAllocation,
+    feedforward: FeedForwardRates,
+    period: f64,
+    clock: SampleClock,
+    /// The command allocation failed last sample: freeze the PID integrator.
+    hold_integrator: bool,
+    warned_out_of_reach: bool,
+    warned_reference: bool,
+    warned_failed: bool,
+}
+
+impl Unit for PositionControl {
+    fn model_info() -> ModelInfo {
+        let p = AnnularParams::white();
+        let pp = PositionParams::default();
+        let alloc = OuterAllocationParams::from_vehicle(&p);
+        let hover = hover_attitude(0.0);
+        let hq = hover.quaternion();
+        let inputs: Vec<Vr> = (POSITION_REF..VELOCITY + 3).collect();
+        let out = |name: &str, vr: Vr, unit: &'static str| {
+            real(name, vr, unit)
+                .discrete_output()
+                .depends_on(inputs.clone())
+        };
+        ModelInfo::new(
+            "annular_position_control",
+            "Annular-wing position control (Gill & D'Andrea 2020): PID eq. (36), outer allocation eq. (37)-(43) by Newton, feed-forward body rates sec. 3.4; sampled, NED world, body k_B = thrust axis",
+        )
+        .var(real("position_ref", POSITION_REF, "m").input().starts(&[0.0, 0.0, -10.0]).components(NED).describe("Reference position p_ref, world NED"))
+        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).components(NED).describe("Reference velocity v_ref, world NED; also sets the air frame (38) and the wing force (no wind)"))
+        .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").input().vector(3).components(NED).describe("Reference acceleration a_ref, world NED (feed-forward of (36) and the reference attitude of sec. 3.4)"))
+        .var(real("heading_ref", HEADING_REF, "rad").input().start(0.0).describe("Desired twist psi_ref: heading of i_B once untilted, from north toward east"))
+        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -10.0]).components(NED).describe("Estimated position, world NED"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Estimated velocity, world NED"))
+        .var(out("attitude_cmd", ATTITUDE_CMD, "1").starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Commanded attitude R_B^cmd as a quaternion (w, x, y, z), body to world NED, eq. (43)"))
+        .var(out("thrust_cmd", THRUST_CMD, "N").start(p.mass * p.gravity.z).describe("Commanded collective thrust T^cmd along k_B, eq. (41)-(42)"))
+        .var(out("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").vector(3).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref (sec. 3.4, backward differencing on SO(3))"))
+        .var(out("angular_acceleration_ref", ANGULAR_ACCELERATION_REF, "rad/s2").vector(3).components(XYZ).describe("Feed-forward angular acceleration in the reference body frame B_ref (sec. 3.4)"))
+        .var(out("angle_of_attack_cmd", ANGLE_OF_ATTACK_CMD, "rad").display_unit("deg").describe("Commanded angle of attack alpha^cmd of the allocation (41)-(43)"))
+        .var(out("airspeed", AIRSPEED, "m/s").describe("Airspeed of the allocation, |v_ref| (no wind)"))
+        .var(out("attitude_ref", ATTITUDE_REF, "1").starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Reference attitude R_B^ref (the allocation run on a_ref, sec. 3.4), quaternion (w, x, y, z); for annular_attitude_control.attitude_ref"))
+        .var(out("acceleration_cmd", ACCELERATION_CMD, "m/s2").vector(3).components(NED).describe("Commanded acceleration a_cmd of the PID eq. (36), world NED"))
+        .var(integer("allocation_iterations", ALLOCATION_ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton/bisection steps of the command allocation at the last sample"))
+        .var(integer("allocation_status", ALLOCATION_STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 solved; 1 commanded force out of reach of (41) (command held, integrator frozen next sample); 2 reference force out of reach (reference attitude and rates held); 3 other failure (all held)"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (500 Hz, the paper's fast thread); must be > 0"))
+        .var(real("kp_frequency", KP_FREQUENCY, "1/s").parameter().start(pp.kp.sqrt()).describe("Square root of the proportional gain: k_pp = kp_frequency^2 (1/s^2), eq. (36) (default 12 1/s^2: triple pole at -2 rad/s)"))
+        .var(real("ki_frequency", KI_FREQUENCY, "1/s").parameter().start(pp.ki.cbrt()).describe("Cube root of the integral gain: k_pi = ki_frequency^3 (1/s^3), eq. (36) (default 8 1/s^3)"))
+        .var(real("kd", KD, "1/s").parameter().start(pp.kd).describe("Derivative (velocity) gain k_pd of eq. (36)"))
+        .var(real("max_integral_accel", MAX_INTEGRAL_ACCEL, "m/s2").parameter().start(pp.ki * pp.integral_limit).describe("Bound on each component of the integral term k_pi * int(p_ref - p) dt (anti-windup; the library's integral_limit = this / k_pi)"))
+        .var(real("max_feedback_accel", MAX_FEEDBACK_ACCEL, "m/s2").parameter().start(pp.max_feedback_accel).describe("Bound on the norm of the feedback part of (36) (conditional integration while active); must be > 0"))
+        .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Wing fit of the allocation's wing force (19)-(20): 0 = white (flat plate), 1 = blue (E169-il), Table 2"))
+        .var(real("mass", MASS, "kg").parameter().start(p.mass).describe("Vehicle mass m of (37) (white: 0.71 kg); must be > 0"))
+        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho of (41); must be > 0"))
+        .var(real("max_thrust", MAX_THRUST, "N").parameter().start(alloc.max_thrust).describe("Upper bound of the collective thrust (Fig. 12: 25 N); must be > 0"))
+        .var(real("allocation_tolerance", ALLOCATION_TOLERANCE, "N").parameter().start(alloc.tolerance).describe("Tolerance on the force residual of (42); must be > 0"))
+        .var(integer("allocation_max_iterations", ALLOCATION_MAX_ITERATIONS, alloc.max_iterations as i32).min(1.0).describe("Newton/bisection iterations per bracket of the allocation"))
+        .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).components(NED).describe("Gravity g, world NED"))
+    }
+
+    fn new(setup: &Setup<'_>) -> Result<Self, Error> {
+        let v = setup.values;
+        let period = v.real(SAMPLE_PERIOD);
+        if !(period.is_finite() && period > 0.0) {
+            return Err(Error::new(format!(
+                "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
+            )));
+        }
+        let position = PositionController::new(position_params(v)?).map_err(|e| lib_error(&e))?;
+        let alloc = allocation_params(v)?;
+        let command = OuterAllocation::new(alloc).map_err(|e| lib_error(&e))?;
+        Ok(PositionControl {
+            position,
+            reference: command.clone(),
+            command,
+            feedforward: FeedForwardRates::new(),
+            period,
+            clock: SampleClock::new(setup.start_time, period),
+            hold_integrator: false,
+            warned_out_of_reach: false,
+            warned_reference: false,
+            warned_failed: false,
+        })
+    }
+
+    fn evaluate(&mut self, time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
+        if self.clock.take_start_sample() {
+            self.sample(time, v, log);
+        }
+        Ok(())
+    }
+
+    fn next_event_time(&self) -> Option<f64> {
+        Some(self.clock.next_event_time())
+    }
+
+    fn event_update(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
+        let t = self.clock.advance();
+        self.sample(t, v, log);
+        Ok(())
+    }
+}
+
+impl PositionControl {
+    fn warn_once(flag: &mut bool, log: &Log, message: String) {
+        if !*flag {
+            log.warning(&format!("{message} (reported once)"));
+            *flag = true;
+        }
+    }
+
+    fn sample(&mut self, t: f64, v: &mut Values, log: &Log) {
+        let dt = self.period;
+        let velocity_ref = Vector3::from(v.array::<3>(VELOCITY_REF));
+        let acceleration_ref = Vector3::from(v.array::<3>(ACCELERATION_REF));
+        let heading = v.real(HEADING_REF);
+        let inputs = PositionInputs {
+            position_ref: Vector3::from(v.array::<3>(POSITION_REF)),
+            velocity_ref,
+            acceleration_ref,
+            position: Vector3::from(v.array::<3>(POSITION)),
+            velocity: Vector3::from(v.array::<3>(VELOCITY)),
+            hold_integrator: self.hold_integrator,
+        };
+        let pid = match self.position.step(dt, &inputs) {
+            Ok(o) => o,
+            Err(e) => {
+                Self::warn_once(
+                    &mut self.warned_failed,
+                    log,
+                    format!("position control at t = {t} s: {e}; holding the last command"),
+                );
+                v.set_integer(ALLOCATION_STATUS, STATUS_FAILED);
+                return;
+            }
+        };
+        v.set_array(ACCELERATION_CMD, pid.acceleration_cmd.as_slice());
+        let mut status = STATUS_OK;
+        let cmd = OuterInputs {
+            velocity_ref,
+            acceleration: pid.acceleration_cmd,
+            heading,
+        };
+        match self.command.step(dt, &cmd) {
+            Ok(o) => {
+                self.hold_integrator = false;
+                write_quat(v, ATTITUDE_CMD, &o.attitude);
+                v.set_real(THRUST_CMD, o.thrust);
+                v.set_real(ANGLE_OF_ATTACK_CMD, o.angle_of_attack);
+                v.set_real(AIRSPEED, o.airspeed);
+                v.set_integer(ALLOCATION_ITERATIONS, o.iterations as i32);
+            }
+            Err(e) => {
+                self.hold_integrator = true;
+                status = if matches!(e, AnnularError::OutOfReach { .. }) {
+                    STATUS_OUT_OF_REACH
+                } else {
+                    STATUS_FAILED
+                };
+                Self::warn_once(
+                    &mut self.warned_out_of_reach,
+                    log,
+                    format!(
+                        "outer allocation at t = {t} s: {e}; holding the last command and freezing the integrator"
+                    ),
+                );
+            }
+        }
+        let reference = OuterInputs {
+            velocity_ref,
+            acceleration: acceleration_ref,
+            heading,
+        };
+        match self.reference.step(dt, &reference) {
+            Ok(o) => match self.feedforward.step(dt, &o.attitude) {
+                Ok(rates) => {
+                    write_quat(v, ATTITUDE_REF, &o.attitude);
+                    v.set_array(ANGULAR_VELOCITY_REF, rates.angular_velocity.as_slice());
+                    v.set_array(
+                        ANGULAR_ACCELERATION_REF,
+                        rates.angular_acceleration.as_slice(),
+                    );
+                }
+                Err(e) => {
+                    status = status.max(STATUS_FAILED);
+                    Self::warn_once(
+                        &mut self.warned_failed,
+                        log,
+                        format!("feed-forward rates at t = {t} s: {e}; holding them"),
+                    );
+                }
+            },
+            Err(e) => {
+                if status == STATUS_OK {
+                    status = STATUS_REFERENCE_OUT_OF_REACH;
+                }
+                Self::warn_once(
+                    &mut self.warned_reference,
+                    log,
+                    format!(
+                        "reference allocation (on acceleration_ref) at t = {t} s: {e}; holding the reference attitude and rates"
+                    ),
+                );
+            }
+        }
+        v.set_integer(ALLOCATION_STATUS, status);
+    }
+}
+
+export_fmi2!(PositionControl);
