@@ -352,13 +352,20 @@ impl InnerAllocationModel {
     }
 }
 
-/// Algorithm 1 as a stateful block, warm-started from its previous solution ("in practice,
+/// Algorithm 1 as a stateful block, warm-started from its previous solutions ("in practice,
 /// Algorithm 1 is initialized with the previous time-step's solution", §3.6); the first call
 /// starts from the hover solution.
+///
+/// From the third sample on, the start is the linear extrapolation `2Ω_{k−1} − Ω_{k−2}`
+/// (floored at 0): along a smooth command the previous solution is O(dt) from the new one but
+/// the extrapolation O(dt²), and at the contraction rate ≈ 0.27 of the §5 flights each
+/// decade of start error costs ≈ 1.8 iterations.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerAllocation {
     model: InnerAllocationModel,
     previous: Option<Vector4<f64>>,
+    #[serde(default)]
+    before_previous: Option<Vector4<f64>>,
 }
 
 impl InnerAllocation {
@@ -369,6 +376,7 @@ impl InnerAllocation {
         Ok(Self {
             model: InnerAllocationModel::new(vehicle, params)?,
             previous: None,
+            before_previous: None,
         })
     }
 
@@ -379,12 +387,18 @@ impl InnerAllocation {
     /// Forget the warm start.
     pub fn reset(&mut self) {
         self.previous = None;
+        self.before_previous = None;
     }
 
     /// One sample.
     pub fn step(&mut self, dt: f64, inputs: &InnerInputs) -> Result<InnerOutput, AnnularError> {
         check_dt(dt)?;
-        let out = self.model.allocate(inputs, self.previous.as_ref())?;
+        let start = match (self.previous, self.before_previous) {
+            (Some(p), Some(b)) => Some((2.0 * p - b).map(|w| w.max(0.0))),
+            (p, _) => p,
+        };
+        let out = self.model.allocate(inputs, start.as_ref())?;
+        self.before_previous = self.previous;
         self.previous = Some(out.rotor_speeds);
         Ok(out)
     }
