@@ -91,6 +91,43 @@ pub trait Exported: Unit {
     fn description() -> Result<&'static Description, &'static str>;
 }
 
+/// The three sampling methods of a [`Unit`] that samples and holds (DESIGN.md §4), written
+/// once: the first sample at the start time when the outputs are first needed, time events
+/// at the [`SampleClock`] instants, and each sample at its exact grid time. Use inside
+/// `impl Unit for T`, where `T` has a field `clock: SampleClock` and a method
+/// `fn sample(&mut self, t: f64, values: &mut Values, log: &Log)`.
+#[macro_export]
+macro_rules! sample_and_hold {
+    () => {
+        fn evaluate(
+            &mut self,
+            time: f64,
+            values: &mut $crate::Values,
+            log: &$crate::Log,
+        ) -> ::std::result::Result<(), $crate::Error> {
+            if self.clock.take_start_sample() {
+                self.sample(time, values, log);
+            }
+            Ok(())
+        }
+
+        fn next_event_time(&self) -> ::std::option::Option<f64> {
+            Some(self.clock.next_event_time())
+        }
+
+        fn event_update(
+            &mut self,
+            _time: f64,
+            values: &mut $crate::Values,
+            log: &$crate::Log,
+        ) -> ::std::result::Result<(), $crate::Error> {
+            let t = self.clock.advance();
+            self.sample(t, values, log);
+            Ok(())
+        }
+    };
+}
+
 /// Export `$unit` as an FMI 2.0 FMU: implements [`Exported`] and defines every `fmi2*` C
 /// function of the standard in the calling (cdylib) crate.
 #[macro_export]

@@ -300,22 +300,7 @@ impl Unit for PositionControl {
         })
     }
 
-    fn evaluate(&mut self, time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
-        if self.clock.take_start_sample() {
-            self.sample(time, v, log);
-        }
-        Ok(())
-    }
-
-    fn next_event_time(&self) -> Option<f64> {
-        Some(self.clock.next_event_time())
-    }
-
-    fn event_update(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
-        let t = self.clock.advance();
-        self.sample(t, v, log);
-        Ok(())
-    }
+    fmu_export::sample_and_hold!();
 }
 
 impl PositionControl {

@@ -81,26 +81,11 @@ impl Unit for RateLoop {
         })
     }
 
-    fn evaluate(&mut self, _time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        if self.clock.take_start_sample() {
-            self.sample(v);
-        }
-        Ok(())
-    }
-
-    fn next_event_time(&self) -> Option<f64> {
-        Some(self.clock.next_event_time())
-    }
-
-    fn event_update(&mut self, _time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        self.clock.advance();
-        self.sample(v);
-        Ok(())
-    }
+    fmu_export::sample_and_hold!();
 }
 
 impl RateLoop {
-    fn sample(&mut self, v: &mut Values) {
+    fn sample(&mut self, _t: f64, v: &mut Values, _log: &Log) {
         let out = self.controller.update(
             &Vector3::from(v.array::<3>(ANGULAR_VELOCITY_CMD)),
             v.real(THRUST_ACCEL_CMD),

@@ -75,26 +75,11 @@ impl Unit for Sensors {
         })
     }
 
-    fn evaluate(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
-        if self.clock.take_start_sample() {
-            self.sample(v, log);
-        }
-        Ok(())
-    }
-
-    fn next_event_time(&self) -> Option<f64> {
-        Some(self.clock.next_event_time())
-    }
-
-    fn event_update(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
-        self.clock.advance();
-        self.sample(v, log);
-        Ok(())
-    }
+    fmu_export::sample_and_hold!();
 }
 
 impl Sensors {
-    fn sample(&mut self, v: &mut Values, log: &Log) {
+    fn sample(&mut self, _t: f64, v: &mut Values, log: &Log) {
         let attitude =
             unit_params::attitude_input(v, ATTITUDE, &mut self.warned_zero_attitude, log);
         let truth = RigidBodyState {
