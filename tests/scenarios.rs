@@ -7,6 +7,12 @@ use std::path::PathBuf;
 use vtol::runner::{RunRequest, run};
 
 fn fly(scenario: &str) -> vtol::summary::Summary {
+    fly_report(scenario).summary
+}
+
+/// Flies `examples/scenarios/<scenario>` (no plot, output in a temporary directory) and
+/// checks that it completed; the report keeps the run and its recording.
+fn fly_report(scenario: &str) -> vtol::runner::RunReport {
     common::fmu_path("flatness");
     let out = tempfile::tempdir().unwrap();
     let report = run(&RunRequest {
@@ -27,7 +33,7 @@ fn fly(scenario: &str) -> vtol::summary::Summary {
         "{scenario}: {:?}",
         report.summary.error
     );
-    report.summary
+    report
 }
 
 #[test]
@@ -157,19 +163,7 @@ fn wind_compensation_reduces_sideslip_and_attitude_error() {
 /// Issue 4: the closed loop recovers from a 1 m / 20° offset (through the FMUs, paper weights).
 #[test]
 fn closed_loop_recovers_from_a_1_m_20_degree_offset() {
-    let out = tempfile::tempdir().unwrap();
-    let report = run(&RunRequest {
-        target: PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("examples/scenarios/mpc_recovery_hover_ideal.toml"),
-        out_dir: Some(out.path().to_path_buf()),
-        stop_time: None,
-        step: None,
-        algorithm: None,
-        record_every: None,
-        set: vec![],
-        no_plot: true,
-    })
-    .expect("run");
+    let report = fly_report("mpc_recovery_hover_ideal.toml");
     assert!(report.completed());
     let rec = report.run.expect("ran").recording;
     let col = |n: &str| rec.column_at(rec.column_index(n).unwrap());
@@ -206,19 +200,7 @@ fn annular_wing_flies_the_section_5_straight_line() {
         "ideal {:?}",
         s.position_rms_m
     );
-    let out = tempfile::tempdir().unwrap();
-    let report = run(&RunRequest {
-        target: PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("examples/scenarios/annular_straight_line_section5.toml"),
-        out_dir: Some(out.path().to_path_buf()),
-        stop_time: None,
-        step: None,
-        algorithm: None,
-        record_every: None,
-        set: vec![],
-        no_plot: true,
-    })
-    .expect("run");
+    let report = fly_report("annular_straight_line_section5.toml");
     let s = &report.summary;
     assert!(
         s.completed && s.position_rms_m.unwrap() <= 0.3,
