@@ -22,7 +22,9 @@ use vtol_controllers::annular::outer_allocation::{
     OuterAllocation, OuterAllocationParams, OuterInputs,
 };
 use vtol_controllers::annular::position::{PositionController, PositionInputs, PositionParams};
-use vtol_controllers::annular::trajectory::{HarmonicJerkTrajectory, MotionLimits, Waypoint};
+use vtol_controllers::annular::trajectory::{
+    CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
+};
 use vtol_controllers::annular::{attitude_from_thrust_axis, hover_attitude};
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient};
 
@@ -274,14 +276,17 @@ const SETPOINT: [(&str, usize); 6] = [
 ];
 
 fn library_setpoint(tr: &HarmonicJerkTrajectory, t0: f64, t: f64) -> Vec<f64> {
-    let s = tr.evaluate(t);
+    setpoint_row(&tr.evaluate(t), tr.end_time() - t0)
+}
+
+fn setpoint_row(s: &SetPoint, duration: f64) -> Vec<f64> {
     [
         s.position.as_slice(),
         s.velocity.as_slice(),
         s.acceleration.as_slice(),
         s.jerk.as_slice(),
         s.snap.as_slice(),
-        &[tr.end_time() - t0],
+        &[duration],
     ]
     .concat()
 }
@@ -394,6 +399,69 @@ fn trajectory_waypoints_dwell_and_departure_equal_the_library() {
     assert_eq!(
         get(&imp, &mut inst, "position_ref", 3),
         vec![-3.0, 0.0, -15.0]
+    );
+}
+
+#[test]
+fn trajectory_circle_equals_the_library_and_is_the_section_5_circle() {
+    let imp = import("harmonic_jerk_trajectory");
+    let mut inst = imp.instantiate_cs("traj_circle", false, true).unwrap();
+    set1(&imp, &mut inst, "circle_laps", 2.0);
+    set1(&imp, &mut inst, "departure_time", 1.0);
+    start(&mut inst);
+    let p0 = Vector3::new(0.0, 0.0, -10.0);
+    let lib = CircleTrajectory::new(
+        p0 - Vector3::new(10.0, 0.0, 0.0),
+        10.0,
+        2.0,
+        1.0,
+        &MotionLimits::straight_line(),
+    )
+    .unwrap();
+    let h = 0.05;
+    let n = ((lib.end_time() + 1.0) / h) as usize;
+    let mut peak: f64 = 0.0;
+    for k in 0..n {
+        let t = k as f64 * h;
+        inst.do_step(t, h, true).unwrap();
+        let o = outputs(&imp, &mut inst, &SETPOINT);
+        assert_eq!(
+            o,
+            setpoint_row(&lib.evaluate(t + h), lib.end_time() - 1.0),
+            "t = {}",
+            t + h
+        );
+        // On the circle of radius 10 m about (−10, 0, −10) at every instant.
+        let r = (Vector3::new(o[0], o[1], o[2]) - Vector3::new(-10.0, 0.0, -10.0)).norm();
+        assert!((r - 10.0).abs() < 1e-9, "radius {r}");
+        peak = peak.max(Vector3::new(o[3], o[4], o[5]).norm());
+    }
+    assert!((peak - 10.0).abs() < 1e-9, "peak speed {peak}");
+    // Back at rest at the start after two laps.
+    close(
+        &get(&imp, &mut inst, "position_ref", 3),
+        p0.as_slice(),
+        1e-9,
+        "end",
+    );
+    assert_eq!(get(&imp, &mut inst, "velocity_ref", 3), vec![0.0; 3]);
+    // Bad circle parameters are refused by name.
+    rejects(
+        "harmonic_jerk_trajectory",
+        "circle_laps",
+        -1.0,
+        "circle_laps",
+    );
+    let mut bad = imp.instantiate_cs("traj_bad_circle", false, true).unwrap();
+    set1(&imp, &mut bad, "circle_laps", 1.0);
+    set1(&imp, &mut bad, "circle_radius", 0.0);
+    init(&mut bad);
+    assert!(Common::exit_initialization_mode(&mut bad).is_err());
+    assert!(
+        messages("traj_bad_circle")
+            .iter()
+            .any(|(l, m)| *l == log::Level::Error && m.contains("'circle_radius'")),
+        "no error naming circle_radius"
     );
 }
 
@@ -912,6 +980,12 @@ fn inner_run(name: &str, n: usize, inputs: fn(usize) -> InnerInputs) -> Vec<i32>
         );
         let it = get_int(&imp, inst, "iterations");
         assert_eq!(it, o.iterations as i32, "{name} sample {k}");
+        assert_eq!(
+            get_int(&imp, inst, "predictor_steps"),
+            o.predictor_steps as i32,
+            "{name} sample {k}"
+        );
+        assert_eq!(o.predictor_steps > 0, k > 0, "{name} sample {k}");
         assert_eq!(get_bool(&imp, inst, "converged"), o.converged);
         assert!(o.converged, "{name} sample {k}");
         assert_eq!(get_int(&imp, inst, "status"), 0);
@@ -941,7 +1015,6 @@ fn inner_allocation_fmu_equals_the_library_and_warm_starts_in_at_most_3_iteratio
     let it = inner_run("inner_cruise", 2500, cruise_inputs);
     let worst = *it.iter().max().unwrap();
     assert!(worst <= 3, "warm-started iterations up to {worst}");
-    assert!(worst >= 1);
     // A cold start (the first sample, from Ω_H) in cruise needs more.
     let imp = import("annular_inner_allocation");
     let mut cold = imp.instantiate_cs("inner_cold", false, true).unwrap();

@@ -221,6 +221,57 @@ fn annular_wing_flies_the_section_5_straight_line() {
     );
 }
 
+/// The largest of `‖(c[1], c[2], c[3])‖` over a recording, for the vector column `base`.
+fn max_norm(rec: &vtol::recording::Recording, base: &str) -> f64 {
+    let cols: Vec<Vec<f64>> = (1..=3)
+        .map(|i| rec.column_at(rec.column_index(&format!("{base}[{i}]")).unwrap()))
+        .collect();
+    (0..cols[0].len())
+        .map(|k| (cols[0][k].powi(2) + cols[1][k].powi(2) + cols[2][k].powi(2)).sqrt())
+        .fold(0.0, f64::max)
+}
+
+/// Issue 5: the sec. 5 circle (r = 10 m at 10 m/s, two laps) through the nine FMUs, ideal
+/// (<= 3 cm) and as flown there (wind, gust, noise: RMS <= 0.3 m, max <= 1 m).
+#[test]
+fn annular_wing_flies_the_section_5_circle() {
+    let report = fly_report("annular_circle_ideal.toml");
+    let s = &report.summary;
+    assert!(
+        s.position_rms_m.unwrap() <= 0.03,
+        "ideal {:?}",
+        s.position_rms_m
+    );
+    let rec = report.run.expect("ran").recording;
+    let v = max_norm(&rec, "dynamics.velocity");
+    assert!((9.9..10.1).contains(&v), "top speed {v}");
+    let s = fly("annular_circle_section5.toml");
+    assert!(s.position_rms_m.unwrap() <= 0.3, "{:?}", s.position_rms_m);
+    assert!(s.position_max_m.unwrap() <= 1.0, "{:?}", s.position_max_m);
+}
+
+/// Fig. 14 through the FMUs: the same manoeuvre and gains with the rotors at the hover
+/// solution Omega_H falls short of the 10 m/s reference; with Algorithm 1 it reaches it.
+#[test]
+fn annular_hover_allocation_falls_short_of_10_m_s() {
+    let hover = fly_report("annular_straight_line_hover_allocation.toml");
+    let alg1 = fly_report("annular_straight_line_ideal.toml");
+    let v_hover = max_norm(&hover.run.as_ref().unwrap().recording, "dynamics.velocity");
+    let v_alg1 = max_norm(&alg1.run.as_ref().unwrap().recording, "dynamics.velocity");
+    let v_ref = max_norm(
+        &alg1.run.as_ref().unwrap().recording,
+        "trajectory.velocity_ref",
+    );
+    assert!((v_ref - 10.0).abs() < 1e-6, "reference {v_ref}");
+    assert!(v_alg1 > 9.97, "Algorithm 1 top speed {v_alg1}");
+    assert!(v_hover < 9.95, "Omega_H top speed {v_hover}");
+    let (e_hover, e_alg1) = (
+        hover.summary.position_max_m.unwrap(),
+        alg1.summary.position_max_m.unwrap(),
+    );
+    assert!(e_hover > 5.0 * e_alg1, "max error {e_hover} vs {e_alg1}");
+}
+
 #[test]
 fn report_flies_every_scenario_and_tabulates_them() {
     let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios");

@@ -1,7 +1,8 @@
 //! Criterion benches of the annular-wing allocations (DESIGN.md §6: group `annular`).
 //!
 //! `annular/inner_allocation`: one warm-started Algorithm 1 solve (problem set-up with the
-//! wing moment and rotor coefficients, then the fixed-point iterations to 1e-6) per sample of
+//! wing moment and rotor coefficients, the Newton predictor of the warm start, then the
+//! fixed-point iterations to 1e-6) per sample of
 //! a slowly varying cruise sequence around the Fig. 13 point (10 m/s, α = 15°, T = 1.5 N)
 //! sampled at 500 Hz, warm start carried. Target ≤ 1 µs median.
 //! `annular/outer_allocation`: one warm-started outer allocation (38)–(43) (frame, Newton on

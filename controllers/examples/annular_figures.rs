@@ -17,7 +17,8 @@
 //!
 //! `OUT_DIR` defaults to `examples/results/`. Text is drawn with plotters' `ab_glyph` (pure
 //! Rust, no fontconfig) from DejaVu Sans (Debian `fonts-dejavu-core`) or `$VTOL_PLOT_FONT`, as
-//! the `vtol` plots do. A table of the key numbers goes to stdout.
+//! the `vtol` plots do. The key numbers go to `OUT_DIR/figures.md` (and stdout): the "Figures"
+//! section of `examples/results.md`.
 
 use std::error::Error;
 use std::path::{Path, PathBuf};
@@ -27,14 +28,14 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use vtol_controllers::annular::attitude_from_thrust_axis;
 use vtol_controllers::annular::cascade::{
-    AllocationMode, Cascade, CircleTrajectory, Disturbances, FlightStats, Sample, simulate,
+    AllocationMode, Cascade, Disturbances, FlightStats, Sample, simulate,
 };
 use vtol_controllers::annular::inner_allocation::{
     InnerAllocationModel, InnerAllocationParams, InnerInputs,
 };
 use vtol_controllers::annular::outer_allocation::OuterAllocationModel;
 use vtol_controllers::annular::trajectory::{
-    HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
+    CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
 };
 use vtol_models::annular::params::AnnularParams;
 
@@ -559,51 +560,85 @@ fn main() -> Res<()> {
         dc,
     )?);
 
-    println!("Fig. 12 reachable set of (41), T in [0, 25] N (white vehicle)");
-    for (v, fx, fz) in &f12 {
-        println!("  |v_ref| = {v:4.1} m/s: max f_x {fx:7.2} N, max f_z {fz:7.2} N");
-    }
-    println!("Fig. 13 Algorithm 1 from Omega_H (tau = 0, T = 1.5 N, 10 m/s, alpha = 15 deg)");
-    println!(
-        "  Omega_H = {:.1?} rad/s -> Omega* = {:.1?} rad/s, lambda_c* = {:.3}",
+    // The same numbers as markdown, the "Figures" section of examples/results.md.
+    let mut md = String::from(
+        "\n## Figures of Gill & D'Andrea (2020), annular wing\n\n\
+         Written by `cargo run --release -p vtol-controllers --example annular_figures` \
+         (PNGs in `examples/results/`) with the plain-Rust cascade \
+         (`vtol_controllers::annular::cascade`, 1 ms plant step, 500 Hz control); the FMU \
+         flights are the `annular_*` rows above.\n\n\
+         | figure | PNG | measured | paper |\n|---|---|---|---|\n",
+    );
+    let reach: Vec<String> = f12
+        .iter()
+        .map(|(v, fx, fz)| format!("{v:.0} m/s: max f_x {fx:.2} N, max f_z {fz:.2} N"))
+        .collect();
+    md += &format!(
+        "| Fig. 12, reachable force set of (41), T in [0, 25] N | `fig12_reachable_set.png` | {} | \
+         range simply connected and convex at each speed |\n",
+        reach.join("; ")
+    );
+    md += &format!(
+        "| Fig. 13, Algorithm 1 from Omega_H, tau = 0, T = 1.5 N, 10 m/s, alpha = 15 deg | \
+         `fig13_algorithm1.png` | Omega_H {:.0?} -> Omega* {:.0?} rad/s, lambda_c* {:.3}; \
+         {} iterations to 1e-6, rate {:.3} per iteration against bound (68) {:.3} | \
+         Omega_H well off; Algorithm 1 converges quickly, \
+         \"often only requiring a couple of iterations\" |\n",
         f13.hover.as_slice(),
         f13.solution.as_slice(),
-        f13.lambda_c
+        f13.lambda_c,
+        f13.iterations,
+        f13.observed_rate,
+        f13.bound
     );
-    println!(
-        "  iterations to 1e-6: {}, observed error rate {:.3} per iteration, bound (68) {:.3}",
-        f13.iterations, f13.observed_rate, f13.bound
-    );
-    println!(
-        "{:<44} {:>8} {:>8} {:>12} {:>9} {:>7} {:>7}",
-        "flight", "rms [m]", "max [m]", "tilt [deg]", "vmax", "it max", "it mean"
-    );
-    let row = |name: &str, s: &FlightStats| {
-        println!(
-            "{:<44} {:>8.4} {:>8.4} {:>5.1}–{:<6.1} {:>9.2} {:>7} {:>7.2}",
-            name,
-            s.position_rms,
-            s.position_max,
+    let flight = |s: &FlightStats| {
+        let mut f = format!(
+            "RMS {:.1} cm, max {:.1} cm, tilt {:.1}-{:.1} deg, top speed {:.2} m/s",
+            100.0 * s.position_rms,
+            100.0 * s.position_max,
             s.tilt_min.to_degrees(),
             s.tilt_max.to_degrees(),
             s.speed_max,
-            s.max_iterations,
-            s.mean_iterations
-        )
+        );
+        if s.max_iterations > 0 {
+            f += &format!(
+                ", Algorithm 1 at most {} iterations (mean {:.2}) per 2 ms step on the \
+                 feasible steps, {} steps saturated",
+                s.max_iterations, s.mean_iterations, s.saturated_steps
+            );
+        }
+        f
     };
-    row("line, ideal", &line_ideal);
-    row("circle, ideal", &circ_ideal);
-    row(
-        "line, wind 2 m/s + gusts 5 m/s + noise",
-        &FlightStats::of(&line_s),
+    md += &format!(
+        "| Fig. 14, 60 m line, hover allocation Omega_H | `fig14_hover_vs_algorithm1.png` | {} | \
+         falls short of 10 m/s |\n",
+        flight(&hover)
     );
-    row(
-        "circle, wind 2 m/s + gusts 5 m/s + noise",
-        &FlightStats::of(&circ_s),
+    md += &format!(
+        "| Fig. 14, 60 m line, Algorithm 1, same gains | `fig14_hover_vs_algorithm1.png` | {} | \
+         tracks |\n",
+        flight(&alg1)
     );
-    row("Fig. 14 forward pass, hover Omega_H", &hover);
-    row("Fig. 14 forward pass, Algorithm 1", &alg1);
-    println!("(it max: Algorithm 1 iterations per 2 ms step to 1e-6, feasible steps)");
+    md += &format!(
+        "| 60 m line and back, ideal | – | {} | – |\n",
+        flight(&line_ideal)
+    );
+    md += &format!(
+        "| 60 m line and back, wind 2 m/s, gusts to 5 m/s, noise (Fig. 19) | \
+         `straight_line_tilt.png` | {} | tilt about 0-80 deg |\n",
+        flight(&FlightStats::of(&line_s))
+    );
+    md += &format!(
+        "| circle r = 10 m at 10 m/s, ideal | – | {} | – |\n",
+        flight(&circ_ideal)
+    );
+    md += &format!(
+        "| circle r = 10 m at 10 m/s, wind, gusts, noise (Fig. 21) | `circle_tilt.png` | {} | \
+         good tracking |\n",
+        flight(&FlightStats::of(&circ_s))
+    );
+    print!("{md}");
+    std::fs::write(out.join("figures.md"), &md)?;
     println!("PNGs written to {}", out.display());
     Ok(())
 }

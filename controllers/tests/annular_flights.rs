@@ -8,9 +8,11 @@
 
 use nalgebra::Vector3;
 use vtol_controllers::annular::cascade::{
-    AllocationMode, Cascade, CircleTrajectory, Disturbances, FlightStats, Sample, simulate,
+    AllocationMode, Cascade, Disturbances, FlightStats, Sample, simulate,
 };
-use vtol_controllers::annular::trajectory::{HarmonicJerkTrajectory, MotionLimits, Waypoint};
+use vtol_controllers::annular::trajectory::{
+    CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, Waypoint,
+};
 use vtol_models::annular::params::AnnularParams;
 
 const DT: f64 = 1e-3;
@@ -324,6 +326,10 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
         // The first step starts from the hover solution (no warm start yet).
         let st = FlightStats::of(&s[1..]);
         report(name, &st);
+        eprintln!(
+            "  steps whose warm start took a second Newton step: {}",
+            st.two_predictor_steps
+        );
         let mut hist = [0usize; 51];
         for x in &s[1..] {
             if !x.inner_saturated {
@@ -344,15 +350,15 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
         "warm-started Algorithm 1: at most {worst} iterations per 2 ms step to 1e-6 \
          (feasible steps), {within3} of {feasible} steps within 3; {saturated} saturated steps"
     );
-    // BELOW TARGET (≤ 3 does not hold): at 10 m/s cruise the contraction rate of (63) is
-    // ≈ 0.25 (bound (68): 0.26) and the command moves by ~1e-3 relative per 2 ms step
-    // (trajectory, feedback on the wing noise), so 1e-6 takes log(1e-3)/log(0.25) ≈ 5
-    // iterations; brief set-point transients (the feed-forward rate jump where α^ref crosses
-    // the drag knot at 64° while braking, gust onsets) take up to 18. Hover and slow flight
-    // need 0–2. What holds: most steps ≤ 3, every feasible step ≤ 20.
+    // BELOW TARGET at a few steps (≤ 3 does not hold at *every* step): with the Newton
+    // predictor of the warm start (InnerAllocation) 99.95 % of the feasible steps need ≤ 3
+    // applications of f (0–1 for most). The rest (24 of 53 493, up to 17) are the steps just
+    // after a saturated (infeasible) command or a > 10 % jump of the command: a rotor is then
+    // slow (150–270 rad/s), and the contraction bound (68), ∝ 1/min Ω, is 0.5–0.9 there.
+    // Without the predictor (previous solution or its extrapolation) 83 % were within 3.
     assert!(worst <= MAX_ITERATIONS, "{worst}");
     assert!(
-        within3 as f64 >= 0.5 * feasible as f64,
+        within3 as f64 >= 0.999 * feasible as f64,
         "{within3} of {feasible} steps within 3 iterations"
     );
 }

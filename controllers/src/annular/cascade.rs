@@ -46,7 +46,7 @@ use super::inner_allocation::{InnerAllocation, InnerAllocationParams, InnerInput
 use super::motor::{MotorController, MotorGains, MotorInputs};
 use super::outer_allocation::{OuterAllocation, OuterAllocationParams, OuterInputs, OuterOutput};
 use super::position::{PositionController, PositionInputs, PositionParams};
-use super::trajectory::{HarmonicJerkProfile, MotionLimits, SetPoint};
+use super::trajectory::SetPoint;
 use super::{AnnularError, check_param, check_scalar, check_vec3, hover_attitude, invalid_input};
 
 /// Which inner allocation turns `(τ^cmd, T^cmd)` into rotor speeds.
@@ -165,6 +165,9 @@ pub struct CascadeOutput {
     pub hover_speeds: Vector4<f64>,
     /// Applications of f in Algorithm 1 this step (0 in [`AllocationMode::Hover`]).
     pub inner_iterations: usize,
+    /// Newton steps of the warm start's predictor before them
+    /// ([`super::inner_allocation::InnerAllocation`]).
+    pub inner_predictor_steps: usize,
     /// Relative residual of (52) at `rotor_speed_cmd` (for Ω_H too: how far it is off).
     pub inner_residual: f64,
     /// Algorithm 1 met its tolerance (always false for Ω_H unless exact).
@@ -355,30 +358,39 @@ impl Cascade {
             velocity_ref: set_point.velocity,
             attitude_cmd: outer.attitude,
         };
-        let (speed_cmd, hover_speeds, iterations, residual, converged, saturated) = match self.mode
-        {
-            AllocationMode::Algorithm1 => {
-                let o = self.inner.step(dt, &inner_inputs)?;
-                (
-                    o.rotor_speeds,
-                    o.hover_speeds,
-                    o.iterations,
-                    o.relative_residual,
-                    o.converged,
-                    o.saturated,
-                )
-            }
-            AllocationMode::Hover => {
-                let model = self.inner.model();
-                let w = model.hover_allocation(&att.torque, outer.thrust)?;
-                let problem = model.problem(&inner_inputs)?;
-                let r = problem.b - problem.a * w;
-                let nb = problem.b.norm();
-                let res = (w.component_mul(&w) - r).norm() / if nb > 0.0 { nb } else { 1.0 };
-                let saturated = problem.hover_squared.iter().any(|&x| x < 0.0);
-                (w, w, 0, res, res <= self.gains.inner.tolerance, saturated)
-            }
-        };
+        let (speed_cmd, hover_speeds, iterations, predictor_steps, residual, converged, saturated) =
+            match self.mode {
+                AllocationMode::Algorithm1 => {
+                    let o = self.inner.step(dt, &inner_inputs)?;
+                    (
+                        o.rotor_speeds,
+                        o.hover_speeds,
+                        o.iterations,
+                        o.predictor_steps,
+                        o.relative_residual,
+                        o.converged,
+                        o.saturated,
+                    )
+                }
+                AllocationMode::Hover => {
+                    let model = self.inner.model();
+                    let w = model.hover_allocation(&att.torque, outer.thrust)?;
+                    let problem = model.problem(&inner_inputs)?;
+                    let r = problem.b - problem.a * w;
+                    let nb = problem.b.norm();
+                    let res = (w.component_mul(&w) - r).norm() / if nb > 0.0 { nb } else { 1.0 };
+                    let saturated = problem.hover_squared.iter().any(|&x| x < 0.0);
+                    (
+                        w,
+                        w,
+                        0,
+                        0,
+                        res,
+                        res <= self.gains.inner.tolerance,
+                        saturated,
+                    )
+                }
+            };
         // (69).
         let motor = self.motor.step(
             dt,
@@ -399,6 +411,7 @@ impl Cascade {
             rotor_speed_cmd: speed_cmd,
             hover_speeds,
             inner_iterations: iterations,
+            inner_predictor_steps: predictor_steps,
             inner_residual: residual,
             inner_converged: converged,
             inner_saturated: saturated,
@@ -521,6 +534,7 @@ pub struct Sample {
     /// Ω_H (61) of the command, rad/s.
     pub hover_speeds: Vector4<f64>,
     pub inner_iterations: usize,
+    pub inner_predictor_steps: usize,
     pub inner_residual: f64,
     /// See [`CascadeOutput::inner_saturated`].
     pub inner_saturated: bool,
@@ -603,6 +617,7 @@ pub fn simulate<F: Fn(f64) -> SetPoint>(
             torque_cmd: out.torque_cmd,
             hover_speeds: out.hover_speeds,
             inner_iterations: out.inner_iterations,
+            inner_predictor_steps: out.inner_predictor_steps,
             inner_residual: out.inner_residual,
             inner_saturated: out.inner_saturated,
             out_of_reach: out.out_of_reach,
@@ -645,6 +660,8 @@ pub struct FlightStats {
     pub max_iterations: usize,
     /// Mean Algorithm 1 iterations per step (all steps).
     pub mean_iterations: f64,
+    /// Steps whose warm start took the second Newton predictor step (a command jump).
+    pub two_predictor_steps: usize,
     /// Largest relative residual of (52) left where the command was feasible.
     pub max_residual: f64,
     /// Steps where a rotor saturated (infeasible command; Algorithm 1 runs to its cap).
@@ -665,6 +682,7 @@ impl FlightStats {
             speed_ref_max: 0.0,
             max_iterations: 0,
             mean_iterations: 0.0,
+            two_predictor_steps: 0,
             max_residual: 0.0,
             saturated_steps: 0,
             out_of_reach_steps: 0,
@@ -679,6 +697,7 @@ impl FlightStats {
             s.speed_max = s.speed_max.max(x.velocity.norm());
             s.speed_ref_max = s.speed_ref_max.max(x.velocity_ref.norm());
             s.mean_iterations += x.inner_iterations as f64 / n;
+            s.two_predictor_steps += (x.inner_predictor_steps >= 2) as usize;
             if x.inner_saturated {
                 s.saturated_steps += 1;
             } else {
@@ -692,108 +711,10 @@ impl FlightStats {
     }
 }
 
-/// A horizontal circle flown at constant speed, entered from rest and left to rest: the arc
-/// length `s(t)` is a harmonic-jerk profile (70) ([`HarmonicJerkProfile::from_limits`]) —
-/// bounded crackle along the path, accelerating to `limits.velocity`, cruising, stopping —
-/// and the position `c + R (cos θ, sin θ, 0)`, `θ = s/R` (north → east), evaluated
-/// analytically with its derivatives up to the jerk (snap and crackle are left 0; the
-/// cascade does not use them).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-pub struct CircleTrajectory {
-    center: Vector3<f64>,
-    radius: f64,
-    start_time: f64,
-    profile: HarmonicJerkProfile,
-}
-
-impl CircleTrajectory {
-    /// `laps` laps (arc length `2π R laps`) of radius `radius` about `center`, starting at
-    /// rest at `center + (R, 0, 0)` at `start_time`.
-    pub fn new(
-        center: Vector3<f64>,
-        radius: f64,
-        laps: f64,
-        start_time: f64,
-        limits: &MotionLimits,
-    ) -> Result<Self, AnnularError> {
-        check_vec3("center", &center)?;
-        check_param("radius", radius, true)?;
-        check_param("laps", laps, true)?;
-        check_scalar("start_time", start_time)?;
-        let profile = HarmonicJerkProfile::from_limits(TAU * radius * laps, limits)?;
-        Ok(Self {
-            center,
-            radius,
-            start_time,
-            profile,
-        })
-    }
-
-    pub fn profile(&self) -> &HarmonicJerkProfile {
-        &self.profile
-    }
-
-    /// End of the move, s.
-    pub fn end_time(&self) -> f64 {
-        self.start_time + self.profile.duration()
-    }
-
-    /// Set-point at `t`.
-    pub fn evaluate(&self, t: f64) -> SetPoint {
-        let ps = self.profile.evaluate(t - self.start_time);
-        let [s, v, a, j, _, _] = ps.s;
-        let r = self.radius;
-        let (sn, cs) = (s / r).sin_cos();
-        let radial = Vector3::new(cs, sn, 0.0);
-        let tangent = Vector3::new(-sn, cs, 0.0);
-        SetPoint {
-            position: self.center + radial * r,
-            velocity: tangent * v,
-            acceleration: tangent * a - radial * (v * v / r),
-            jerk: tangent * (j - v * v * v / (r * r)) - radial * (3.0 * v * a / r),
-            snap: Vector3::zeros(),
-            crackle: Vector3::zeros(),
-        }
-    }
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
     use approx::assert_relative_eq;
-
-    #[test]
-    fn circle_derivatives_are_consistent() {
-        let c = CircleTrajectory::new(
-            Vector3::new(0.0, 0.0, -10.0),
-            10.0,
-            1.5,
-            1.0,
-            &MotionLimits::straight_line(),
-        )
-        .unwrap();
-        let h = 1e-5;
-        for t in [0.5, 2.0, 3.7, 6.1, 9.0, 12.0, c.end_time() - 1.0] {
-            let (m, p0, pl) = (c.evaluate(t), c.evaluate(t - h), c.evaluate(t + h));
-            assert_relative_eq!(
-                (pl.position - p0.position) / (2.0 * h),
-                m.velocity,
-                epsilon = 1e-5
-            );
-            assert_relative_eq!(
-                (pl.velocity - p0.velocity) / (2.0 * h),
-                m.acceleration,
-                epsilon = 1e-4
-            );
-            assert_relative_eq!(
-                (pl.acceleration - p0.acceleration) / (2.0 * h),
-                m.jerk,
-                epsilon = 1e-3
-            );
-            assert_relative_eq!((m.position - c.center).norm(), 10.0, epsilon = 1e-9);
-        }
-        assert_relative_eq!(c.evaluate(8.0).velocity.norm(), 10.0, epsilon = 1e-9);
-    }
 
     #[test]
     fn gust_is_one_minus_cosine() {

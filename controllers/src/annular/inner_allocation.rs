@@ -47,6 +47,11 @@ use super::{
     AnnularError, check_dt, check_param, check_quat, check_scalar, check_vec3, invalid_parameter,
 };
 
+/// A first predictor step larger than this, relative to ‖Ω‖, is followed by a second
+/// ([`InnerAllocationModel::newton_predictor`]): after a 1 % jump one Newton step leaves
+/// ≈ 5e-5, which f needs 4–5 iterations to bring to 1e-6; two leave ≈ 1e-9.
+pub const PREDICTOR_JUMP: f64 = 2e-3;
+
 /// Solver settings of Algorithm 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerAllocationParams {
@@ -114,6 +119,10 @@ pub struct InnerOutput {
     pub rotor_speeds: Vector4<f64>,
     /// Applications of f.
     pub iterations: usize,
+    /// Newton steps of the warm start's predictor before them (0 for a cold start; see
+    /// [`InnerAllocation`]).
+    #[serde(default)]
+    pub predictor_steps: usize,
     /// Relative residual of (52), `‖Ω∘Ω + C⁻¹DΩ − b‖₂ / ‖b‖₂`, at `rotor_speeds`.
     pub relative_residual: f64,
     /// The tolerance was met.
@@ -317,6 +326,7 @@ impl InnerAllocationModel {
         InnerOutput {
             rotor_speeds: omega,
             iterations,
+            predictor_steps: 0,
             relative_residual: residual,
             converged: residual <= self.params.tolerance,
             saturated,
@@ -340,6 +350,38 @@ impl InnerAllocationModel {
         Ok(self.solve(&problem, initial.unwrap_or(&hover)))
     }
 
+    /// The tangent predictor of the warm start: Newton steps of (52),
+    /// `g(Ω) = Ω∘Ω + AΩ − b = 0`, from `rotor_speeds`, `Ω ← Ω − (2 diag Ω + A)⁻¹ g(Ω)`
+    /// (floored at 0): one, and a second only if the first moved Ω by more than
+    /// [`PREDICTOR_JUMP`] relative (a set-point jump, or leaving saturation). Returns the
+    /// start and the number of Newton steps taken; where the Jacobian is singular or a step
+    /// is not finite, the last point reached.
+    pub fn newton_predictor(
+        &self,
+        problem: &InnerProblem,
+        rotor_speeds: &Vector4<f64>,
+    ) -> (Vector4<f64>, usize) {
+        let mut w = *rotor_speeds;
+        for steps in 0..2 {
+            let g = w.component_mul(&w) + problem.a * w - problem.b;
+            let jacobian = Matrix4::from_diagonal(&(2.0 * w)) + problem.a;
+            let Some(step) = jacobian
+                .lu()
+                .solve(&g)
+                .filter(|d| d.iter().all(|x| x.is_finite()))
+            else {
+                return (w, steps);
+            };
+            let next = (w - step).map(|x| x.max(0.0));
+            let moved = (next - w).norm();
+            w = next;
+            if moved <= PREDICTOR_JUMP * w.norm() {
+                return (w, steps + 1);
+            }
+        }
+        (w, 2)
+    }
+
     /// The contraction bound (68), `½ max{|c_{PT,λc}/c_{PT,0}|, |c_{PQ,λc}/c_{PQ,0}|} ·
     /// |V_c| / (R min_i Ω_i)` (∞ if a speed is 0).
     pub fn contraction_bound(&self, axial_speed: f64, rotor_speeds: &Vector4<f64>) -> f64 {
@@ -352,20 +394,23 @@ impl InnerAllocationModel {
     }
 }
 
-/// Algorithm 1 as a stateful block, warm-started from its previous solutions ("in practice,
+/// Algorithm 1 as a stateful block, warm-started from its previous solution ("in practice,
 /// Algorithm 1 is initialized with the previous time-step's solution", §3.6); the first call
 /// starts from the hover solution.
 ///
-/// From the third sample on, the start is the linear extrapolation `2Ω_{k−1} − Ω_{k−2}`
-/// (floored at 0): along a smooth command the previous solution is O(dt) from the new one but
-/// the extrapolation O(dt²), and at the contraction rate ≈ 0.27 of the §5 flights each
-/// decade of start error costs ≈ 1.8 iterations.
+/// The start is the previous solution carried to the new command by the tangent predictor of
+/// continuation methods: one Newton step of (52) from `Ω_{k−1}` for the *new* `(A, b)`,
+/// `Ω₀ = Ω_{k−1} + (2 diag Ω_{k−1} + A)⁻¹ (b − Ω_{k−1}∘Ω_{k−1} − A Ω_{k−1})`
+/// ([`InnerAllocationModel::newton_predictor`]); Algorithm 1 is the corrector. Why: at the
+/// contraction rate ≈ 0.27 of the §5 flights each decade of start error costs ≈ 1.8
+/// iterations of f, and in wind the command moves by ~1e-3 relative per 2 ms step — noise
+/// that no extrapolation of past solutions predicts, but that the new command itself states.
+/// The Newton step leaves an error quadratic in that move (~1e-6), so f needs ≤ 3 iterations;
+/// after a jump of the command a second Newton step is taken ([`PREDICTOR_JUMP`]).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerAllocation {
     model: InnerAllocationModel,
     previous: Option<Vector4<f64>>,
-    #[serde(default)]
-    before_previous: Option<Vector4<f64>>,
 }
 
 impl InnerAllocation {
@@ -376,7 +421,6 @@ impl InnerAllocation {
         Ok(Self {
             model: InnerAllocationModel::new(vehicle, params)?,
             previous: None,
-            before_previous: None,
         })
     }
 
@@ -387,18 +431,20 @@ impl InnerAllocation {
     /// Forget the warm start.
     pub fn reset(&mut self) {
         self.previous = None;
-        self.before_previous = None;
     }
 
     /// One sample.
     pub fn step(&mut self, dt: f64, inputs: &InnerInputs) -> Result<InnerOutput, AnnularError> {
         check_dt(dt)?;
-        let start = match (self.previous, self.before_previous) {
-            (Some(p), Some(b)) => Some((2.0 * p - b).map(|w| w.max(0.0))),
-            (p, _) => p,
+        let problem = self.model.problem(inputs)?;
+        let (start, predictor_steps) = match self.previous {
+            Some(p) => self.model.newton_predictor(&problem, &p),
+            None => (problem.hover_squared.map(|x| x.max(0.0).sqrt()), 0),
         };
-        let out = self.model.allocate(inputs, start.as_ref())?;
-        self.before_previous = self.previous;
+        let out = InnerOutput {
+            predictor_steps,
+            ..self.model.solve(&problem, &start)
+        };
         self.previous = Some(out.rotor_speeds);
         Ok(out)
     }
@@ -549,6 +595,8 @@ mod tests {
         let dt = 0.002; // the paper's 500 Hz fast thread
         let n = 2500;
         let mut worst_iters = 0;
+        let (mut plain_total, mut total) = (0, 0);
+        let mut plain_previous: Option<Vector4<f64>> = None;
         for k in 0..n {
             let t = k as f64 * dt;
             // Slowly varying cruise set-points: thrust +0.1 N, α +1°, V +0.2 m/s over 5 s,
@@ -564,6 +612,9 @@ mod tests {
                 ),
             );
             let out = block.step(dt, &inp).unwrap();
+            // The same command warm-started from the previous solution alone.
+            let plain = m.allocate(&inp, plain_previous.as_ref()).unwrap();
+            plain_previous = Some(plain.rotor_speeds);
             let eq = equation_residual(&m, &inp, &out.rotor_speeds);
             assert!(out.converged, "step {k}: not converged");
             assert!(eq <= 1e-6, "step {k}: equation residual {eq}");
@@ -574,6 +625,9 @@ mod tests {
                 epsilon = 1e-14
             );
             if k > 0 {
+                assert!(out.predictor_steps >= 1);
+                total += out.iterations;
+                plain_total += plain.iterations;
                 worst_iters = worst_iters.max(out.iterations);
                 assert!(
                     out.iterations <= 3,
@@ -582,10 +636,54 @@ mod tests {
                 );
             }
         }
-        assert!(worst_iters >= 1);
+        // The predictor is what keeps it within 3: the previous solution alone needs more.
+        assert!(plain_total > 2 * total.max(1), "{plain_total} vs {total}");
         block.reset();
         let cold = block.step(dt, &fig13()).unwrap();
         assert!(cold.iterations > 3, "cold start from Ω_H should need more");
+    }
+
+    #[test]
+    fn newton_predictor_error_is_quadratic_in_the_command_change() {
+        let m = model();
+        let exact = |inp: &InnerInputs| {
+            let p = m.problem(inp).unwrap();
+            let mut w = m.hover_allocation(&inp.torque, inp.thrust).unwrap();
+            for _ in 0..200 {
+                w = m.fixed_point_map(&p, &w).0;
+            }
+            (p, w)
+        };
+        let (_, w0) = exact(&fig13());
+        let mut ratios = vec![];
+        for delta in [0.08, 0.04, 0.02, 0.01] {
+            // The next command: thrust and α moved by `delta` relative, a torque appears.
+            let inp = cruise(
+                10.0,
+                15f64.to_radians() * (1.0 + delta),
+                1.5 * (1.0 + delta),
+                Vector3::new(0.0, -0.05 * delta, 0.0),
+            );
+            let (p, w1) = exact(&inp);
+            let start_error = (w0 - w1).norm();
+            // One Newton step only (the threshold of a second is far above these moves' result).
+            let g = w0.component_mul(&w0) + p.a * w0 - p.b;
+            let j = Matrix4::from_diagonal(&(2.0 * w0)) + p.a;
+            let one = w0 - j.lu().solve(&g).unwrap();
+            let e1 = (one - w1).norm();
+            assert!(e1 < 0.05 * start_error, "δ {delta}: {e1} vs {start_error}");
+            ratios.push(e1 / (start_error * start_error));
+            // The predictor as used: lands at least as close, and f then needs ≤ 3.
+            let (start, steps) = m.newton_predictor(&p, &w0);
+            assert!((1..=2).contains(&steps));
+            assert!((start - w1).norm() <= e1 * (1.0 + 1e-9));
+            let out = m.solve(&p, &start);
+            assert!(out.converged && out.iterations <= 3, "δ {delta}: {out:?}");
+        }
+        // e₁ ≈ c e₀² with the same c across a factor 8 in e₀ (c ~ 1/(2Ω)).
+        for r in &ratios {
+            assert_relative_eq!(*r, ratios[0], max_relative = 0.3);
+        }
     }
 
     #[test]

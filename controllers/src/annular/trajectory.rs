@@ -29,7 +29,7 @@
 //! paper's §5 (60 m, 10 m/s). Limits therefore apply along the path. A
 //! [`HarmonicJerkTrajectory`] chains moves with dwell times.
 
-use std::f64::consts::PI;
+use std::f64::consts::{PI, TAU};
 
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
@@ -489,6 +489,72 @@ impl HarmonicJerkTrajectory {
     }
 }
 
+/// A horizontal circle flown at constant speed, entered from rest and left to rest: the arc
+/// length `s(t)` is a harmonic-jerk profile (70) ([`HarmonicJerkProfile::from_limits`]) —
+/// bounded crackle along the path, accelerating to `limits.velocity`, cruising, stopping —
+/// and the position `c + R (cos θ, sin θ, 0)`, `θ = s/R` (north → east), evaluated
+/// analytically with its derivatives up to the snap (the crackle is left 0; nothing uses it).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct CircleTrajectory {
+    center: Vector3<f64>,
+    radius: f64,
+    start_time: f64,
+    profile: HarmonicJerkProfile,
+}
+
+impl CircleTrajectory {
+    /// `laps` laps (arc length `2π R laps`) of radius `radius` about `center`, starting at
+    /// rest at `center + (R, 0, 0)` at `start_time`.
+    pub fn new(
+        center: Vector3<f64>,
+        radius: f64,
+        laps: f64,
+        start_time: f64,
+        limits: &MotionLimits,
+    ) -> Result<Self, AnnularError> {
+        check_vec3("center", &center)?;
+        check_param("radius", radius, true)?;
+        check_param("laps", laps, true)?;
+        check_scalar("start_time", start_time)?;
+        let profile = HarmonicJerkProfile::from_limits(TAU * radius * laps, limits)?;
+        Ok(Self {
+            center,
+            radius,
+            start_time,
+            profile,
+        })
+    }
+
+    pub fn profile(&self) -> &HarmonicJerkProfile {
+        &self.profile
+    }
+
+    /// End of the move, s.
+    pub fn end_time(&self) -> f64 {
+        self.start_time + self.profile.duration()
+    }
+
+    /// Set-point at `t`.
+    pub fn evaluate(&self, t: f64) -> SetPoint {
+        let ps = self.profile.evaluate(t - self.start_time);
+        let [s, v, a, j, snap, _] = ps.s;
+        let r = self.radius;
+        let (sn, cs) = (s / r).sin_cos();
+        let radial = Vector3::new(cs, sn, 0.0);
+        let tangent = Vector3::new(-sn, cs, 0.0);
+        SetPoint {
+            position: self.center + radial * r,
+            velocity: tangent * v,
+            acceleration: tangent * a - radial * (v * v / r),
+            jerk: tangent * (j - v * v * v / (r * r)) - radial * (3.0 * v * a / r),
+            // d/dt of the jerk, with d(radial)/dt = tangent v/R, d(tangent)/dt = −radial v/R.
+            snap: tangent * (snap - 6.0 * v * v * a / (r * r))
+                - radial * ((4.0 * v * j + 3.0 * a * a) / r - v.powi(4) / r.powi(3)),
+            crackle: Vector3::zeros(),
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -671,5 +737,39 @@ mod tests {
         let zero = HarmonicJerkProfile::from_limits(0.0, &MotionLimits::straight_line()).unwrap();
         assert_eq!(zero.duration(), 0.0);
         assert_eq!(zero.evaluate(1.0).s, [0.0; 6]);
+    }
+
+    #[test]
+    fn circle_derivatives_are_consistent() {
+        let c = CircleTrajectory::new(
+            Vector3::new(0.0, 0.0, -10.0),
+            10.0,
+            1.5,
+            1.0,
+            &MotionLimits::straight_line(),
+        )
+        .unwrap();
+        let h = 1e-5;
+        for t in [0.5, 2.0, 3.7, 6.1, 9.0, 12.0, c.end_time() - 1.0] {
+            let (m, p0, pl) = (c.evaluate(t), c.evaluate(t - h), c.evaluate(t + h));
+            assert_relative_eq!(
+                (pl.position - p0.position) / (2.0 * h),
+                m.velocity,
+                epsilon = 1e-5
+            );
+            assert_relative_eq!(
+                (pl.velocity - p0.velocity) / (2.0 * h),
+                m.acceleration,
+                epsilon = 1e-4
+            );
+            assert_relative_eq!(
+                (pl.acceleration - p0.acceleration) / (2.0 * h),
+                m.jerk,
+                epsilon = 1e-3
+            );
+            assert_relative_eq!((pl.jerk - p0.jerk) / (2.0 * h), m.snap, epsilon = 1e-3);
+            assert_relative_eq!((m.position - c.center).norm(), 10.0, epsilon = 1e-9);
+        }
+        assert_relative_eq!(c.evaluate(8.0).velocity.norm(), 10.0, epsilon = 1e-9);
     }
 }

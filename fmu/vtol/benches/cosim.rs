@@ -3,6 +3,10 @@
 //! `mpc_level_18ms_ideal.toml` (35.6 s), timed the same way; realtime factor = simulated
 //! time / reported time.
 //!
+//! `cosim/annular_straight_line` and `cosim/annular_circle`: the annular wing of issue 5
+//! (annular_wing.ssd, 9 FMUs, 1 ms step), the whole sec. 5 straight line (14 s) and circle
+//! (23 s) as flown there (`annular_*_section5.toml`: wind, gust, coloured noise on).
+//!
 //! `cosim/plant_1s`: the tail-sitter plant system (dynamics, aero, wind; 22 connections), one
 //! simulated second at a 1 ms communication step, Gauss-Seidel.
 //!
@@ -83,6 +87,12 @@ fn bench_scenario(c: &mut Criterion, id: &str, file: &str) {
 fn closed_loop(c: &mut Criterion) {
     bench_scenario(c, "mpc_loop", "mpc_loop_ideal.toml");
     bench_scenario(c, "mpc_level_18ms", "mpc_level_18ms_ideal.toml");
+    bench_scenario(
+        c,
+        "annular_straight_line",
+        "annular_straight_line_section5.toml",
+    );
+    bench_scenario(c, "annular_circle", "annular_circle_section5.toml");
 }
 
 fn plant_system() -> Option<System> {

@@ -2,8 +2,9 @@
 //! Algorithm 1 (`vtol_controllers::annular::inner_allocation`): the rotor speeds that produce
 //! the commanded body torque and collective thrust in oblique flow, by the fixed-point
 //! iteration (63) of (52), `Ω ← √(Ω_H² − C⁻¹DΩ − C⁻¹([M̄_W; 0] + o))`, warm-started from the
-//! previous sample's solution (kept in the unit state, so FMU state get/set restores it); the
-//! first sample starts from the hover solution Ω_H (61).
+//! previous sample's solution carried to the new command by one or two Newton steps of (52)
+//! (`predictor_steps`; the solution is kept in the unit state, so FMU state get/set restores
+//! it); the first sample starts from the hover solution Ω_H (61).
 //!
 //! `hover_rotor_speed` is Ω_H of the same command, the "standard hover model" of Fig. 14. With
 //! `use_hover_allocation` the unit outputs Ω_H as `rotor_speed_cmd` instead (Algorithm 1 still
@@ -28,6 +29,7 @@
 //! | 30 | `converged` (Boolean) | discrete output |
 //! | 31 | `saturated` (Boolean) | discrete output |
 //! | 32 | `status` (Integer: 0 ok, 1 failed, held) | discrete output |
+//! | 33 | `predictor_steps` (Integer) | discrete output |
 //! | 50 | `sample_period` s | parameter |
 //! | 51 | `vehicle` (Integer: 0 white, 1 blue) | parameter |
 //! | 52 | `air_density` kg/m³ | parameter |
@@ -63,6 +65,8 @@ pub const CONVERGED: Vr = 30;
 pub const SATURATED: Vr = 31;
 /// Integer.
 pub const STATUS: Vr = 32;
+/// Integer.
+pub const PREDICTOR_STEPS: Vr = 33;
 pub const SAMPLE_PERIOD: Vr = 50;
 /// Integer.
 pub const VEHICLE: Vr = 51;
@@ -167,6 +171,7 @@ impl Unit for InnerAllocationUnit {
         .var(integer("iterations", ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Applications of the fixed-point map (63) at the last sample (0 if the warm start already met the tolerance)"))
         .var(boolean("converged", CONVERGED, true).discrete_output().depends_on(inputs.clone()).describe("Algorithm 1 met the tolerance within max_iterations"))
         .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A radicand of (63) was clamped at zero (a rotor asked for negative thrust)"))
+        .var(integer("predictor_steps", PREDICTOR_STEPS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton steps of (52) that carried the previous solution to this sample's command before the iterations (0 at the first sample, 2 after a jump of the command)"))
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 ok; 1 the sample failed (inputs so large that (52) overflows): outputs held"))
         .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (500 Hz); must be > 0"))
         .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the allocation (rotor layout, Table 3 propellers, wing moment fit): 0 = white, 1 = blue"))
@@ -231,6 +236,7 @@ impl InnerAllocationUnit {
                 v.set_array(HOVER_ROTOR_SPEED, o.hover_speeds.as_slice());
                 v.set_real(RESIDUAL, o.relative_residual);
                 v.set_integer(ITERATIONS, o.iterations as i32);
+                v.set_integer(PREDICTOR_STEPS, o.predictor_steps as i32);
                 v.set_boolean(CONVERGED, o.converged);
                 v.set_boolean(SATURATED, o.saturated);
                 v.set_integer(STATUS, 0);

@@ -2,7 +2,8 @@
 //! (2020) §3.8, eq. (70) (`vtol_controllers::annular::trajectory`): from `start_position`
 //! through up to eight waypoints, each reached at rest by a straight rest-to-rest move whose
 //! jerk is a raised-cosine pulse, as fast as the limits along the path allow, then held for
-//! its dwell time.
+//! its dwell time — or, with `circle_laps > 0`, around a horizontal circle through
+//! `start_position` (the §5 circle: radius 10 m at 10 m/s), the arc length following (70).
 //!
 //! The outputs are algebraic in time (no states, no inputs): position and its first four
 //! derivatives. The default is the straight line of the paper's §5: 60 m north at 10 m
@@ -25,11 +26,15 @@
 //! | 30–53 | `waypoint[8,3]` m, NED (row = waypoint) | parameter |
 //! | 60–67 | `dwell[8]` s | parameter |
 //! | 70 | `waypoint_count` (Integer, 0…8) | parameter |
+//! | 71 | `circle_radius` m | parameter |
+//! | 72 | `circle_laps` (0: the waypoints) | parameter |
 
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, integer, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use vtol_controllers::annular::trajectory::{HarmonicJerkTrajectory, MotionLimits, Waypoint};
+use vtol_controllers::annular::trajectory::{
+    CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
+};
 
 pub const POSITION_REF: Vr = 0;
 pub const VELOCITY_REF: Vr = 3;
@@ -47,6 +52,8 @@ pub const WAYPOINT: Vr = 30;
 pub const DWELL: Vr = 60;
 /// Integer.
 pub const WAYPOINT_COUNT: Vr = 70;
+pub const CIRCLE_RADIUS: Vr = 71;
+pub const CIRCLE_LAPS: Vr = 72;
 
 /// Capacity of the waypoint list.
 pub const MAX_WAYPOINTS: usize = 8;
@@ -57,15 +64,38 @@ pub const DEFAULT_WAYPOINT: [f64; 3] = [60.0, 0.0, -10.0];
 
 const NED: &[&str] = &["north", "east", "down"];
 
+/// The path the set-points follow.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub enum Path {
+    Waypoints(HarmonicJerkTrajectory),
+    Circle(CircleTrajectory),
+}
+
+impl Path {
+    fn evaluate(&self, t: f64) -> SetPoint {
+        match self {
+            Path::Waypoints(w) => w.evaluate(t),
+            Path::Circle(c) => c.evaluate(t),
+        }
+    }
+
+    fn end_time(&self) -> f64 {
+        match self {
+            Path::Waypoints(w) => w.end_time(),
+            Path::Circle(c) => c.end_time(),
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct HarmonicJerkUnit {
-    trajectory: HarmonicJerkTrajectory,
+    path: Path,
     departure_time: f64,
 }
 
 impl HarmonicJerkUnit {
-    pub fn trajectory(&self) -> &HarmonicJerkTrajectory {
-        &self.trajectory
+    pub fn path(&self) -> &Path {
+        &self.path
     }
 }
 
@@ -93,7 +123,7 @@ impl Unit for HarmonicJerkUnit {
         .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").output().vector(3).components(NED).depends_on([]).describe("Reference acceleration a_ref, world NED"))
         .var(real("jerk_ref", JERK_REF, "m/s3").output().vector(3).components(NED).depends_on([]).describe("Reference jerk, world NED: a raised-cosine pulse along each move, eq. (70)"))
         .var(real("snap_ref", SNAP_REF, "m/s4").output().vector(3).components(NED).depends_on([]).describe("Reference snap (continuous; the crackle is bounded), world NED"))
-        .var(real("duration", DURATION, "s").output().depends_on([]).describe("Time from departure_time to the arrival at the last waypoint (dwell not included); afterwards the last waypoint is held"))
+        .var(real("duration", DURATION, "s").output().depends_on([]).describe("Time from departure_time to the arrival at the last waypoint (dwell not included) or the end of the circle; afterwards that point is held"))
         .var(real("start_position", START_POSITION, "m").parameter().starts(&DEFAULT_START).components(NED).describe("Position held until departure_time, world NED (default: 10 m altitude)"))
         .var(real("departure_time", DEPARTURE_TIME, "s").parameter().start(0.0).describe("Simulation time at which the first move starts"))
         .var(real("max_velocity", MAX_VELOCITY, "m/s").parameter().start(lim.velocity).describe("Peak speed along each move (sec. 5: 10 m/s); must be > 0"))
@@ -102,6 +132,8 @@ impl Unit for HarmonicJerkUnit {
         .var(real("waypoint", WAYPOINT, "m").parameter().matrix(MAX_WAYPOINTS, 3).starts(&waypoints).components(NED).describe("Waypoints in order, world NED, row j = waypoint j; only the first waypoint_count rows are used (default: 60 m north, the sec. 5 straight line)"))
         .var(real("dwell", DWELL, "s").parameter().vector(MAX_WAYPOINTS).describe("Hold time at each waypoint after arriving, s (>= 0)"))
         .var(integer("waypoint_count", WAYPOINT_COUNT, 1).min(0.0).max(MAX_WAYPOINTS as f64).describe("Number of waypoints used, 0..8 (0: hold start_position)"))
+        .var(real("circle_radius", CIRCLE_RADIUS, "m").parameter().start(10.0).describe("Radius of the circle flown when circle_laps > 0 (sec. 5: 10 m); must be > 0"))
+        .var(real("circle_laps", CIRCLE_LAPS, "1").parameter().start(0.0).describe("Laps of a horizontal circle instead of the waypoints: from rest at start_position, centred circle_radius south of it, heading east first (north -> east), the arc length a harmonic-jerk profile (70) within the limits; 0 = fly the waypoints"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -133,41 +165,62 @@ impl Unit for HarmonicJerkUnit {
         finite_positive("max_velocity", limits.velocity, "m/s")?;
         finite_positive("max_acceleration", limits.acceleration, "m/s2")?;
         finite_positive("max_jerk", limits.jerk, "m/s3")?;
-        let mut waypoints = Vec::with_capacity(count as usize);
-        for j in 0..count as Vr {
-            let position = Vector3::from(v.array::<3>(WAYPOINT + 3 * j));
-            if !position.iter().all(|x| x.is_finite()) {
-                return Err(Error::new(format!(
-                    "parameter 'waypoint[{},:]' = {:?}: must be finite",
-                    j + 1,
-                    position.as_slice()
-                )));
-            }
-            let dwell = v.real(DWELL + j);
-            if !(dwell.is_finite() && dwell >= 0.0) {
-                return Err(Error::new(format!(
-                    "parameter 'dwell[{}]' = {dwell}: must be finite and >= 0 (s)",
-                    j + 1
-                )));
-            }
-            waypoints.push(Waypoint { position, dwell });
+        let laps = v.real(CIRCLE_LAPS);
+        if !(laps.is_finite() && laps >= 0.0) {
+            return Err(Error::new(format!(
+                "parameter 'circle_laps' = {laps}: must be finite and >= 0 (0: fly the waypoints)"
+            )));
         }
-        let trajectory = HarmonicJerkTrajectory::new(departure_time, start, &waypoints, &limits)
-            .map_err(|e| Error::new(format!("trajectory: {}", e.to_string().replace('`', "'"))))?;
+        let library = |e: vtol_controllers::annular::AnnularError| {
+            Error::new(format!("trajectory: {}", e.to_string().replace('`', "'")))
+        };
+        let path = if laps > 0.0 {
+            let radius = v.real(CIRCLE_RADIUS);
+            finite_positive("circle_radius", radius, "m")?;
+            let center = start - Vector3::new(radius, 0.0, 0.0);
+            Path::Circle(
+                CircleTrajectory::new(center, radius, laps, departure_time, &limits)
+                    .map_err(library)?,
+            )
+        } else {
+            let mut waypoints = Vec::with_capacity(count as usize);
+            for j in 0..count as Vr {
+                let position = Vector3::from(v.array::<3>(WAYPOINT + 3 * j));
+                if !position.iter().all(|x| x.is_finite()) {
+                    return Err(Error::new(format!(
+                        "parameter 'waypoint[{},:]' = {:?}: must be finite",
+                        j + 1,
+                        position.as_slice()
+                    )));
+                }
+                let dwell = v.real(DWELL + j);
+                if !(dwell.is_finite() && dwell >= 0.0) {
+                    return Err(Error::new(format!(
+                        "parameter 'dwell[{}]' = {dwell}: must be finite and >= 0 (s)",
+                        j + 1
+                    )));
+                }
+                waypoints.push(Waypoint { position, dwell });
+            }
+            Path::Waypoints(
+                HarmonicJerkTrajectory::new(departure_time, start, &waypoints, &limits)
+                    .map_err(library)?,
+            )
+        };
         Ok(HarmonicJerkUnit {
-            trajectory,
+            path,
             departure_time,
         })
     }
 
     fn evaluate(&mut self, time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        let s = self.trajectory.evaluate(time);
+        let s = self.path.evaluate(time);
         v.set_array(POSITION_REF, s.position.as_slice());
         v.set_array(VELOCITY_REF, s.velocity.as_slice());
         v.set_array(ACCELERATION_REF, s.acceleration.as_slice());
         v.set_array(JERK_REF, s.jerk.as_slice());
         v.set_array(SNAP_REF, s.snap.as_slice());
-        v.set_real(DURATION, self.trajectory.end_time() - self.departure_time);
+        v.set_real(DURATION, self.path.end_time() - self.departure_time);
         Ok(())
     }
 }
