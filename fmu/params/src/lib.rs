@@ -291,3 +291,43 @@ pub fn attitude_input(
         nalgebra::UnitQuaternion::identity()
     }
 }
+
+/// The annular-wing vehicle of Gill & D'Andrea (2020) as its units read it: the `vehicle`
+/// selector (0 white, 1 blue wing) and the library's parameter errors.
+pub mod annular {
+    use super::*;
+    use vtol_models::annular::{AnnularParams, ParamError};
+
+    /// A `vtol_models::annular` parameter error as an FMU error naming the variable.
+    pub fn param_error(e: ParamError) -> Error {
+        let ParamError::InvalidParameter {
+            field,
+            value,
+            reason,
+        } = e;
+        Error::new(format!("parameter '{field}' = {value}: {reason}"))
+    }
+
+    /// The vehicle selected by the Integer parameter `vehicle`: 0 white, 1 blue.
+    pub fn vehicle(index: i32) -> Result<AnnularParams, Error> {
+        match index {
+            0 => Ok(AnnularParams::white()),
+            1 => Ok(AnnularParams::blue()),
+            other => Err(Error::new(format!(
+                "parameter 'vehicle' = {other}: must be 0 (white) or 1 (blue)"
+            ))),
+        }
+    }
+
+    /// The vehicle at `vehicle_vr` with the air density at `air_density_vr`, validated.
+    pub fn vehicle_in_air(
+        v: &Values,
+        vehicle_vr: Vr,
+        air_density_vr: Vr,
+    ) -> Result<AnnularParams, Error> {
+        let mut p = vehicle(v.integer(vehicle_vr))?;
+        p.air_density = v.real(air_density_vr);
+        p.validate().map_err(param_error)?;
+        Ok(p)
+    }
+}

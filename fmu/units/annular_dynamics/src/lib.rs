@@ -52,8 +52,8 @@ use fmu_export::{
 use nalgebra::{Matrix3, Quaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 use vtol_models::annular::{
-    self, AnnularInput, AnnularParams, AnnularState, ParamError, hover_thrust_coefficient,
-    rotor_coefficients, steady_state_voltage,
+    self, AnnularInput, AnnularParams, AnnularState, hover_thrust_coefficient, rotor_coefficients,
+    steady_state_voltage,
 };
 
 pub const MOTOR_VOLTAGE: Vr = 0;
@@ -99,16 +99,6 @@ pub fn hover_trim(p: &AnnularParams) -> (f64, f64, f64) {
     let u = steady_state_voltage(p, w, Vector3::zeros());
     let q = rotor_coefficients(p, Vector3::zeros()).drag_torque(w);
     (w, u, q)
-}
-
-/// A library parameter error as an FMU error naming the variable.
-fn param_error(e: ParamError) -> Error {
-    let ParamError::InvalidParameter {
-        field,
-        value,
-        reason,
-    } = e;
-    Error::new(format!("parameter '{field}' = {value}: {reason}"))
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -212,7 +202,9 @@ impl Unit for Dynamics {
         params.motor_resistance = v.real(MOTOR_RESISTANCE);
         params.supply_voltage = v.real(SUPPLY_VOLTAGE);
         params.rotor_spin = v.array::<4>(ROTOR_SPIN);
-        params.validate().map_err(param_error)?;
+        params
+            .validate()
+            .map_err(unit_params::annular::param_error)?;
         let q = v.array::<4>(ATTITUDE);
         if q.iter().map(|x| x * x).sum::<f64>() < 1e-12 {
             return Err(Error::new(

@@ -87,23 +87,7 @@ const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
 
 /// The vehicle of the allocation model from the FMU parameters.
 pub fn vehicle_params(v: &Values) -> Result<AnnularParams, Error> {
-    let mut p = match v.integer(VEHICLE) {
-        0 => AnnularParams::white(),
-        1 => AnnularParams::blue(),
-        other => {
-            return Err(Error::new(format!(
-                "parameter 'vehicle' = {other}: must be 0 (white) or 1 (blue)"
-            )));
-        }
-    };
-    p.air_density = v.real(AIR_DENSITY);
-    if !(p.air_density.is_finite() && p.air_density > 0.0) {
-        return Err(Error::new(format!(
-            "parameter 'air_density' = {}: must be finite and > 0 (kg/m3)",
-            p.air_density
-        )));
-    }
-    Ok(p)
+    unit_params::annular::vehicle_in_air(v, VEHICLE, AIR_DENSITY)
 }
 
 /// The solver settings from the FMU parameters.

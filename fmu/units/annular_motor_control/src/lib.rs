@@ -77,27 +77,12 @@ const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
 
 /// The controller's vehicle model from the FMU parameters.
 pub fn vehicle_params(v: &Values) -> Result<AnnularParams, Error> {
-    let mut p = match v.integer(VEHICLE) {
-        0 => AnnularParams::white(),
-        1 => AnnularParams::blue(),
-        other => {
-            return Err(Error::new(format!(
-                "parameter 'vehicle' = {other}: must be 0 (white) or 1 (blue)"
-            )));
-        }
-    };
+    let mut p = unit_params::annular::vehicle(v.integer(VEHICLE))?;
     p.motor_constant = v.real(MOTOR_CONSTANT);
     p.motor_resistance = v.real(MOTOR_RESISTANCE);
     p.supply_voltage = v.real(SUPPLY_VOLTAGE);
     p.air_density = v.real(AIR_DENSITY);
-    p.validate().map_err(|e| {
-        let vtol_models::annular::ParamError::InvalidParameter {
-            field,
-            value,
-            reason,
-        } = e;
-        Error::new(format!("parameter '{field}' = {value}: {reason}"))
-    })?;
+    p.validate().map_err(unit_params::annular::param_error)?;
     Ok(p)
 }
 

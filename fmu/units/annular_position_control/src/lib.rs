@@ -117,17 +117,6 @@ const XYZ: &[&str] = &["x", "y", "z"];
 const NED: &[&str] = &["north", "east", "down"];
 const WXYZ: &[&str] = &["w", "x", "y", "z"];
 
-/// The vehicle selected by `vehicle` (0 white, 1 blue).
-pub fn vehicle(index: i32) -> Result<AnnularParams, Error> {
-    match index {
-        0 => Ok(AnnularParams::white()),
-        1 => Ok(AnnularParams::blue()),
-        other => Err(Error::new(format!(
-            "parameter 'vehicle' = {other}: must be 0 (white) or 1 (blue)"
-        ))),
-    }
-}
-
 /// The library's position gains from the FMU parameters (see the module notes).
 pub fn position_params(v: &Values) -> Result<PositionParams, Error> {
     let (fp, fi, kd) = (v.real(KP_FREQUENCY), v.real(KI_FREQUENCY), v.real(KD));
@@ -164,7 +153,7 @@ pub fn position_params(v: &Values) -> Result<PositionParams, Error> {
 
 /// The library's outer-allocation parameters from the FMU parameters.
 pub fn allocation_params(v: &Values) -> Result<OuterAllocationParams, Error> {
-    let mut veh = vehicle(v.integer(VEHICLE))?;
+    let mut veh = unit_params::annular::vehicle(v.integer(VEHICLE))?;
     veh.mass = v.real(MASS);
     veh.air_density = v.real(AIR_DENSITY);
     veh.gravity = Vector3::from(v.array::<3>(GRAVITY));

@@ -32,7 +32,7 @@ use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, boolean, export
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use vtol_models::annular::{
-    AnnularParams, ParamError, PropellerCoefficients, hover_thrust_coefficient, rotor_loads,
+    AnnularParams, PropellerCoefficients, hover_thrust_coefficient, rotor_loads,
 };
 
 pub const ROTOR_SPEED: Vr = 0;
@@ -119,16 +119,6 @@ pub fn propeller_from_array(a: &[f64; 12]) -> PropellerCoefficients {
     }
 }
 
-/// A library parameter error as an FMU error naming the variable.
-fn param_error(e: ParamError) -> Error {
-    let ParamError::InvalidParameter {
-        field,
-        value,
-        reason,
-    } = e;
-    Error::new(format!("parameter '{field}' = {value}: {reason}"))
-}
-
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Propellers {
     params: AnnularParams,
@@ -212,7 +202,9 @@ impl Unit for Propellers {
         params.rotor_spin = v.array::<4>(ROTOR_SPIN);
         params.propeller = propeller_from_array(&v.array::<12>(PROPELLER));
         params.exact_rotor_inflow = v.boolean(EXACT_ROTOR_INFLOW);
-        params.validate().map_err(param_error)?;
+        params
+            .validate()
+            .map_err(unit_params::annular::param_error)?;
         Ok(Propellers {
             params,
             warned_zero_attitude: false,
