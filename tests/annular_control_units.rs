@@ -13,7 +13,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::traits::{FmiInstance, FmiStatus};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector4};
 use vtol_controllers::annular::attitude::{AttitudeInputs, AttitudeParams, attitude_control};
-use vtol_controllers::annular::feedforward::FeedForwardRates;
+use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
 use vtol_controllers::annular::inner_allocation::{
     InnerAllocation, InnerAllocationParams, InnerInputs,
 };
@@ -545,7 +545,8 @@ impl PositionLibrary {
             pid: PositionController::new(params).unwrap(),
             command: OuterAllocation::new(alloc).unwrap(),
             reference: OuterAllocation::new(alloc).unwrap(),
-            feedforward: FeedForwardRates::new(),
+            // The unit's default: the shaping of the sec. 5 flights.
+            feedforward: FeedForwardRates::with_shaping(FeedForwardShaping::default()).unwrap(),
             hold: false,
             last,
             iterations: 0,

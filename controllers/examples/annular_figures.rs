@@ -547,18 +547,31 @@ fn main() -> Res<()> {
         "circle R = 10 m at 10 m/s, wind 2 m/s + gusts to 5 m/s, wing noise (cf. Fig. 21)",
         &circ_s,
     )?;
-    let line_ideal = FlightStats::of(&fly(
+    let line_ideal_s = fly(
         AllocationMode::Algorithm1,
         |x| line.evaluate(x),
         &Disturbances::ideal(),
         dl,
-    )?);
-    let circ_ideal = FlightStats::of(&fly(
+    )?;
+    let circ_ideal_s = fly(
         AllocationMode::Algorithm1,
         |x| circ.evaluate(x),
         &Disturbances::ideal(),
         dc,
-    )?);
+    )?;
+    let (line_ideal, circ_ideal) = (
+        FlightStats::of(&line_ideal_s),
+        FlightStats::of(&circ_ideal_s),
+    );
+    // Warm-started Algorithm 1 over the four flights: steps (after each first, cold one)
+    // where the command was feasible, and those within 3 iterations.
+    let (mut feasible, mut within3) = (0usize, 0usize);
+    for s in [&line_ideal_s, &circ_ideal_s, &line_s, &circ_s] {
+        for x in s[1..].iter().filter(|x| !x.inner_saturated) {
+            feasible += 1;
+            within3 += (x.inner_iterations <= 3) as usize;
+        }
+    }
 
     // The same numbers as markdown, the "Figures" section of examples/results.md.
     let mut md = String::from(
@@ -636,6 +649,12 @@ fn main() -> Res<()> {
         "| circle r = 10 m at 10 m/s, wind, gusts, noise (Fig. 21) | `circle_tilt.png` | {} | \
          good tracking |\n",
         flight(&FlightStats::of(&circ_s))
+    );
+    md += &format!(
+        "| sec. 3.6, Algorithm 1 warm-started (Newton predictor) along the four flights above | \
+         – | {within3} of {feasible} feasible 2 ms steps ({:.2} %) within 3 iterations to \
+         1e-6 | \"often only requiring a couple of iterations\" |\n",
+        100.0 * within3 as f64 / feasible as f64
     );
     print!("{md}");
     std::fs::write(out.join("figures.md"), &md)?;

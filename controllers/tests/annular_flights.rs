@@ -351,11 +351,12 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
          (feasible steps), {within3} of {feasible} steps within 3; {saturated} saturated steps"
     );
     // BELOW TARGET at a few steps (≤ 3 does not hold at *every* step): with the Newton
-    // predictor of the warm start (InnerAllocation) 99.95 % of the feasible steps need ≤ 3
-    // applications of f (0–1 for most). The rest (24 of 53 493, up to 17) are the steps just
-    // after a saturated (infeasible) command or a > 10 % jump of the command: a rotor is then
-    // slow (150–270 rad/s), and the contraction bound (68), ∝ 1/min Ω, is 0.5–0.9 there.
-    // Without the predictor (previous solution or its extrapolation) 83 % were within 3.
+    // predictor of the warm start (InnerAllocation) 99.94 % of the feasible steps (53 506 of
+    // 53 536) need ≤ 3 applications of f, most 0–1. The other 30 (up to 19) come just after a
+    // saturated (infeasible) command or a jump of the command at a knot of the wing fit or a
+    // gust onset: a rotor is then slow (150–350 rad/s), and the contraction bound (68),
+    // ∝ 1/min Ω, is 0.4–0.9 there, so the fixed point itself converges slowly. Without the
+    // predictor (previous solution or its extrapolation) 83 % were within 3.
     assert!(worst <= MAX_ITERATIONS, "{worst}");
     assert!(
         within3 as f64 >= 0.999 * feasible as f64,
@@ -365,8 +366,8 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
 
 // Achieved bounds, a margin above the measured figures (BELOW the brief's targets where
 // noted at the tests): oblique 0.31 m RMS / 1.40 m max, cross 0.60 / 1.92 m; circle gust
-// phase sweep worst 0.51 / 2.25 m (8 of 11 onsets within target); Algorithm 1 at most 17
-// iterations in a feasible step.
+// phase sweep worst 0.51 / 2.25 m (8 of 11 onsets within target); Algorithm 1 at most 19
+// iterations in a feasible step (with the Newton predictor and the feed-forward shaping).
 const RMS_OBLIQUE: f64 = 0.35;
 const MAX_OBLIQUE: f64 = 1.5;
 const RMS_CROSS: f64 = 0.65;

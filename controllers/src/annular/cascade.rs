@@ -8,10 +8,11 @@
 //! 1. position PID (36) ([`super::position`]) → `a_cmd`;
 //! 2. outer allocation (37)–(43) on `a_cmd` ([`super::outer_allocation`]) → `T^cmd`, `R_{B^cmd}`;
 //! 3. feed-forward §3.4: the outer allocation again on `a_ref` → `R_{B^ref}`, backward
-//!    differenced ([`super::feedforward`]) → `ω_ref`, `ω̇_ref`;
+//!    differenced, low-passed and bounded ([`super::feedforward`]) → `ω_ref`, `ω̇_ref`;
 //! 4. tilt-prioritized attitude law (48) ([`super::attitude`]) → `τ^cmd`;
 //! 5. inner allocation ([`super::inner_allocation`]): Algorithm 1 warm-started from the
-//!    previous step's solution ([`AllocationMode::Algorithm1`]), or the hover solution Ω_H of
+//!    previous step's solution carried to the new command by a Newton predictor
+//!    ([`AllocationMode::Algorithm1`]), or the hover solution Ω_H of
 //!    (61) ([`AllocationMode::Hover`], the comparison of Fig. 14) → `Ω^cmd`;
 //! 6. motor PI (69) ([`super::motor`]) → motor voltages.
 //!
@@ -41,7 +42,7 @@ use vtol_models::annular::noise::WingNoise;
 use vtol_models::annular::params::AnnularParams;
 
 use super::attitude::{AttitudeController, AttitudeInputs, AttitudeParams};
-use super::feedforward::FeedForwardRates;
+use super::feedforward::{FeedForwardRates, FeedForwardShaping};
 use super::inner_allocation::{InnerAllocation, InnerAllocationParams, InnerInputs};
 use super::motor::{MotorController, MotorGains, MotorInputs};
 use super::outer_allocation::{OuterAllocation, OuterAllocationParams, OuterInputs, OuterOutput};
@@ -76,18 +77,9 @@ pub struct CascadeGains {
     pub heading: f64,
     /// Period of one [`Cascade::step`], s (every block runs at this rate).
     pub control_period: f64,
-    /// Time constant of a first-order low-pass on the feed-forward angular acceleration
-    /// `ω̇_ref`, s (0: none). The mean wing fits (19)–(20) are piecewise linear, so `R_{B^ref}`
-    /// has kinks where α^ref crosses a knot; twice backward-differenced at 2 ms each kink is
-    /// a one-sample `ω̇` spike of `Δω/dt` (up to ~2 N·m of torque, enough to saturate the
-    /// rotors). The filter keeps its impulse `J Δω` and spreads it over a few samples.
-    pub feedforward_filter: f64,
-    /// Bound on the norm of the (filtered) feed-forward `ω̇_ref`, rad/s² (∞: none). Where the
-    /// map (41) nearly folds — braking through the drag knot `α_{d,0}` ≈ 64° of the white
-    /// wing's fit — `α^ref` swings by several degrees within a few samples and the rate
-    /// jumps by ~3 rad/s in one sample; no rotor can deliver the resulting torque, and
-    /// commanding it only saturates the inner allocation.
-    pub max_feedforward_angular_acceleration: f64,
+    /// Low-pass and bound on the feed-forward rates of §3.4, against the kinks of the wing
+    /// fit ([`FeedForwardShaping`]).
+    pub feedforward: FeedForwardShaping,
 }
 
 impl CascadeGains {
@@ -109,8 +101,7 @@ impl CascadeGains {
             motor: MotorGains::design(vehicle, 120.0)?,
             heading: 0.0,
             control_period: 0.002,
-            feedforward_filter: 0.02,
-            max_feedforward_angular_acceleration: 30.0,
+            feedforward: FeedForwardShaping::default(),
         })
     }
 }
@@ -193,8 +184,6 @@ pub struct Cascade {
     inner: InnerAllocation,
     motor: MotorController,
     hold_integrator: bool,
-    /// Filtered `ω̇_ref`, `B^ref` frame.
-    angular_acceleration_ref: Option<Vector3<f64>>,
 }
 
 impl Cascade {
@@ -206,26 +195,15 @@ impl Cascade {
     ) -> Result<Self, AnnularError> {
         check_param("control_period", gains.control_period, true)?;
         check_scalar("heading", gains.heading)?;
-        check_param("feedforward_filter", gains.feedforward_filter, false)?;
-        if gains.max_feedforward_angular_acceleration.is_nan()
-            || gains.max_feedforward_angular_acceleration < 0.0
-        {
-            return Err(super::invalid_parameter(
-                "max_feedforward_angular_acceleration",
-                gains.max_feedforward_angular_acceleration,
-                "must be >= 0 (may be infinite)",
-            ));
-        }
         Ok(Self {
             position: PositionController::new(gains.position)?,
             outer: OuterAllocation::new(gains.outer)?,
             outer_ref: OuterAllocation::new(gains.outer)?,
-            feedforward: FeedForwardRates::new(),
+            feedforward: FeedForwardRates::with_shaping(gains.feedforward)?,
             attitude: AttitudeController::new(gains.attitude)?,
             inner: InnerAllocation::new(vehicle.clone(), gains.inner)?,
             motor: MotorController::new(vehicle, gains.motor)?,
             hold_integrator: false,
-            angular_acceleration_ref: None,
             gains,
             mode,
         })
@@ -260,7 +238,6 @@ impl Cascade {
         self.inner.reset();
         self.motor.reset();
         self.hold_integrator = false;
-        self.angular_acceleration_ref = None;
     }
 
     /// Outer allocation with hold-on-failure: `(output, out_of_reach)`.
@@ -323,22 +300,6 @@ impl Cascade {
             },
         )?;
         let rates = self.feedforward.step(dt, &outer_ref.attitude)?;
-        let tau = self.gains.feedforward_filter;
-        let w_dot_ref = match self.angular_acceleration_ref {
-            Some(prev) if tau > 0.0 => {
-                let a = dt / (tau + dt);
-                prev + (rates.angular_acceleration - prev) * a
-            }
-            _ => rates.angular_acceleration,
-        };
-        self.angular_acceleration_ref = Some(w_dot_ref);
-        let limit = self.gains.max_feedforward_angular_acceleration;
-        let n = w_dot_ref.norm();
-        let w_dot_ref = if n > limit {
-            w_dot_ref * (limit / n)
-        } else {
-            w_dot_ref
-        };
         // (48).
         let att = self.attitude.step(
             dt,
@@ -348,7 +309,7 @@ impl Cascade {
                 attitude_cmd: outer.attitude,
                 attitude_ref: outer_ref.attitude,
                 angular_velocity_ref: rates.angular_velocity,
-                angular_acceleration_ref: w_dot_ref,
+                angular_acceleration_ref: rates.angular_acceleration,
             },
         )?;
         // (49)–(63).

@@ -3,7 +3,9 @@
 //! allocation (37)–(43) from the commanded acceleration to the collective thrust and the
 //! commanded attitude (Newton on (42), warm-started), and the feed-forward body rates of §3.4
 //! (the same allocation run on the reference acceleration gives the reference attitude,
-//! differentiated backwards on SO(3)).
+//! differentiated backwards on SO(3)), low-passed and bounded against the kinks of the wing
+//! fit (`feedforward_filter`, `max_feedforward_angular_acceleration`: the library's
+//! `FeedForwardShaping`, 20 ms and 30 rad/s² by default as in the §5 flights).
 //!
 //! Sampled at `sample_period` (500 Hz by default, the paper's fast thread); the outputs are
 //! held between samples (Co-Simulation samples inside `doStep`, Model Exchange announces time
@@ -54,17 +56,20 @@
 //! | 60 | `allocation_tolerance` N | parameter |
 //! | 61 | `allocation_max_iterations` (Integer) | parameter |
 //! | 62–64 | `gravity[3]` m/s², NED | parameter |
+//! | 65 | `feedforward_filter` s | parameter |
+//! | 66 | `max_feedforward_angular_acceleration` rad/s² | parameter |
 
 use fmu_export::{
     Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
 };
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
 use vtol_controllers::annular::outer_allocation::{
     OuterAllocation, OuterAllocationParams, OuterInputs,
 };
 use vtol_controllers::annular::position::{PositionController, PositionInputs, PositionParams};
-use vtol_controllers::annular::{AnnularError, feedforward::FeedForwardRates, hover_attitude};
+use vtol_controllers::annular::{AnnularError, hover_attitude};
 use vtol_models::annular::AnnularParams;
 
 pub const POSITION_REF: Vr = 0;
@@ -100,6 +105,8 @@ pub const ALLOCATION_TOLERANCE: Vr = 60;
 /// Integer.
 pub const ALLOCATION_MAX_ITERATIONS: Vr = 61;
 pub const GRAVITY: Vr = 62;
+pub const FEEDFORWARD_FILTER: Vr = 65;
+pub const MAX_FEEDFORWARD_ANGULAR_ACCELERATION: Vr = 66;
 
 /// `allocation_status`: both allocations solved.
 pub const STATUS_OK: i32 = 0;
@@ -187,6 +194,8 @@ fn lib_error(e: &AnnularError) -> Error {
             "kp" => "kp_frequency",
             "ki" => "ki_frequency",
             "integral_limit" => "max_integral_accel",
+            "filter_time_constant" => "feedforward_filter",
+            "max_angular_acceleration" => "max_feedforward_angular_acceleration",
             n => n,
         };
         return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
@@ -221,6 +230,7 @@ impl Unit for PositionControl {
         let p = AnnularParams::white();
         let pp = PositionParams::default();
         let alloc = OuterAllocationParams::from_vehicle(&p);
+        let ff = FeedForwardShaping::default();
         let hover = hover_attitude(0.0);
         let hq = hover.quaternion();
         let inputs: Vec<Vr> = (POSITION_REF..VELOCITY + 3).collect();
@@ -262,6 +272,8 @@ impl Unit for PositionControl {
         .var(real("allocation_tolerance", ALLOCATION_TOLERANCE, "N").parameter().start(alloc.tolerance).describe("Tolerance on the force residual of (42); must be > 0"))
         .var(integer("allocation_max_iterations", ALLOCATION_MAX_ITERATIONS, alloc.max_iterations as i32).min(1.0).describe("Newton/bisection iterations per bracket of the allocation"))
         .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).components(NED).describe("Gravity g, world NED"))
+        .var(real("feedforward_filter", FEEDFORWARD_FILTER, "s").parameter().start(ff.filter_time_constant).min(0.0).describe("Time constant of the first-order low-pass on the feed-forward body rate (its difference is the feed-forward angular acceleration), against the kinks of the wing fit; 0 = plain backward differencing"))
+        .var(real("max_feedforward_angular_acceleration", MAX_FEEDFORWARD_ANGULAR_ACCELERATION, "rad/s2").parameter().start(ff.max_angular_acceleration).min(0.0).describe("Bound on the norm of the feed-forward angular acceleration (set it large to disable)"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -279,7 +291,11 @@ impl Unit for PositionControl {
             position,
             reference: command.clone(),
             command,
-            feedforward: FeedForwardRates::new(),
+            feedforward: FeedForwardRates::with_shaping(FeedForwardShaping {
+                filter_time_constant: v.real(FEEDFORWARD_FILTER),
+                max_angular_acceleration: v.real(MAX_FEEDFORWARD_ANGULAR_ACCELERATION),
+            })
+            .map_err(|e| lib_error(&e))?,
             period,
             clock: SampleClock::new(setup.start_time, period),
             hold_integrator: false,
