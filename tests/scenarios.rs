@@ -13,6 +13,11 @@ fn fly(scenario: &str) -> vtol::summary::Summary {
 /// Flies `examples/scenarios/<scenario>` (no plot, output in a temporary directory) and
 /// checks that it completed; the report keeps the run and its recording.
 fn fly_report(scenario: &str) -> vtol::runner::RunReport {
+    fly_recorded(scenario, None)
+}
+
+/// [`fly_report`] with the scenario's `record_every` overridden (`Some(1)`: every step).
+fn fly_recorded(scenario: &str, record_every: Option<usize>) -> vtol::runner::RunReport {
     common::fmu_path("flatness");
     let out = tempfile::tempdir().unwrap();
     let report = run(&RunRequest {
@@ -23,7 +28,7 @@ fn fly_report(scenario: &str) -> vtol::runner::RunReport {
         stop_time: None,
         step: None,
         algorithm: None,
-        record_every: None,
+        record_every,
         set: vec![],
         no_plot: true,
     })
@@ -229,6 +234,39 @@ fn max_norm(rec: &vtol::recording::Recording, base: &str) -> f64 {
     (0..cols[0].len())
         .map(|k| (cols[0][k].powi(2) + cols[1][k].powi(2) + cols[2][k].powi(2)).sqrt())
         .fold(0.0, f64::max)
+}
+
+/// Issue 5, Algorithm 1 warm-started through the FMUs: at every 2 ms sample of the four
+/// sec. 5 flights (every 1 ms row recorded), at most 3 iterations to 1e-6 and no saturated
+/// (infeasible) command.
+#[test]
+fn annular_inner_allocation_needs_at_most_3_iterations_at_every_step() {
+    for scenario in [
+        "annular_straight_line_ideal.toml",
+        "annular_straight_line_section5.toml",
+        "annular_circle_ideal.toml",
+        "annular_circle_section5.toml",
+    ] {
+        let report = fly_recorded(scenario, Some(1));
+        let rec = report.run.expect("ran").recording;
+        let col = |name: &str| rec.column_at(rec.column_index(name).unwrap());
+        let (iterations, saturated, residual) = (
+            col("allocation.iterations"),
+            col("allocation.saturated"),
+            col("allocation.residual"),
+        );
+        assert!(
+            iterations.len() > 10_000,
+            "{scenario}: {} rows",
+            iterations.len()
+        );
+        // Row 0 is the cold start (from the hover solution, at rest: 0 iterations).
+        let worst = iterations[1..].iter().cloned().fold(0.0, f64::max);
+        assert!(worst <= 3.0, "{scenario}: {worst} iterations");
+        assert!(saturated.iter().all(|&x| x == 0.0), "{scenario}: saturated");
+        let r = residual.iter().cloned().fold(0.0, f64::max);
+        assert!(r <= 1e-6, "{scenario}: residual {r}");
+    }
 }
 
 /// Issue 5: the sec. 5 circle (r = 10 m at 10 m/s, two laps) through the nine FMUs, ideal

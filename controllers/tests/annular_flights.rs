@@ -350,28 +350,22 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
         "warm-started Algorithm 1: at most {worst} iterations per 2 ms step to 1e-6 \
          (feasible steps), {within3} of {feasible} steps within 3; {saturated} saturated steps"
     );
-    // BELOW TARGET at a few steps (≤ 3 does not hold at *every* step): with the Newton
-    // predictor of the warm start (InnerAllocation) 99.94 % of the feasible steps (53 506 of
-    // 53 536) need ≤ 3 applications of f, most 0–1. The other 30 (up to 19) come just after a
-    // saturated (infeasible) command or a jump of the command at a knot of the wing fit or a
-    // gust onset: a rotor is then slow (150–350 rad/s), and the contraction bound (68),
-    // ∝ 1/min Ω, is 0.4–0.9 there, so the fixed point itself converges slowly. Without the
-    // predictor (previous solution or its extrapolation) 83 % were within 3.
-    assert!(worst <= MAX_ITERATIONS, "{worst}");
-    assert!(
-        within3 as f64 >= 0.999 * feasible as f64,
-        "{within3} of {feasible} steps within 3 iterations"
-    );
+    // The target holds: warm-started (the Newton predictor of InnerAllocation) along the four
+    // flights every feasible step needs at most 3 applications of f (measured: at most 2),
+    // and no step saturates (the knot smoothing of the outer allocation; without it 30 steps
+    // saturated and the steps after them took up to 19 iterations). Without the predictor
+    // (the previous solution or its extrapolation as the start) 83 % were within 3.
+    assert!(worst <= 3, "{worst} iterations in a feasible step");
+    assert_eq!(saturated, 0, "saturated steps");
+    assert_eq!(within3, feasible);
 }
 
 // Achieved bounds, a margin above the measured figures (BELOW the brief's targets where
 // noted at the tests): oblique 0.31 m RMS / 1.40 m max, cross 0.60 / 1.92 m; circle gust
-// phase sweep worst 0.51 / 2.25 m (8 of 11 onsets within target); Algorithm 1 at most 19
-// iterations in a feasible step (with the Newton predictor and the feed-forward shaping).
+// phase sweep worst 0.51 / 2.25 m (8 of 11 onsets within target).
 const RMS_OBLIQUE: f64 = 0.35;
 const MAX_OBLIQUE: f64 = 1.5;
 const RMS_CROSS: f64 = 0.65;
 const MAX_CROSS: f64 = 2.0;
 const RMS_CIRCLE_SWEEP: f64 = 0.55;
 const MAX_CIRCLE_SWEEP: f64 = 2.4;
-const MAX_ITERATIONS: usize = 20;

@@ -32,12 +32,22 @@
 //!
 //! (the residual of (42) at `(T(α), α)` is exactly `|g(α)|`). Newton's method is run on `g`,
 //! i.e. on (42) with `T` eliminated. The fits (19)–(20) are piecewise linear, continuous but
-//! not differentiable at the knots (§3.3). Here the α axis is cut at every knot (±α_{l,0},
-//! ±α_{l,1}, ±(π − α_{l,1}), …, ±π/2) and further into pieces of at most
-//! [`MAX_PIECE_WIDTH`]; on each piece `L` and `D` are affine (tabulated from
-//! `vtol_models::annular::wing::coefficients`), `g` is analytic and its Newton step exact.
-//! Newton never steps across a knot, so the kink never enters the iteration — the "simple
-//! heuristic" the paper mentions, without smoothing the fit:
+//! not differentiable at the knots (§3.3). The paper offers two remedies, and both are used:
+//!
+//! - *Smoothing* ("the piece-wise linear curves can be made smooth"): each kink is replaced
+//!   by the fit averaged over `[α − w, α + w]` ([`OuterAllocationParams::knot_smoothing`],
+//!   0.15 rad, capped at 0.45 × the distance to the next knot), a parabola joining the two
+//!   lines with matching slope. Without it, α(t) has a kink wherever it crosses a knot, and
+//!   near the fold at the drag knot α_{d,0} ≈ 64° (braking) its rate jumps sevenfold in one
+//!   2 ms sample. That jump reaches the rotors through the feed-forward rates of §3.4. On
+//!   the four §5 flights of `tests/annular_flights.rs` it saturated them on 30 steps and cost
+//!   Algorithm 1 up to 19 iterations. With the smoothing, no step saturates there and at
+//!   most 6 iterations are needed.
+//! - *Safe steps at the knots* (the "simple heuristics"): the α axis is cut at every knot
+//!   (±α_{l,0}, ±α_{l,1}, ±(π − α_{l,1}), …, ±π/2), at 32 pieces across each smoothing
+//!   zone, and further into pieces of at most [`MAX_PIECE_WIDTH`]. On each piece `L` and `D`
+//!   are affine (the chord of the smoothed fit, exact outside the zones), `g` is analytic and
+//!   its Newton step exact. Newton never steps across a piece boundary:
 //!
 //! 1. plain Newton from the initial guess (the previous solution, or else the hover solution
 //!    `α = atan2(f_z, f_x)`), confined to the guess's piece — in closed loop this is the whole
@@ -75,6 +85,14 @@ use super::{
 /// that one piece rarely holds two roots of `g`).
 pub const MAX_PIECE_WIDTH: f64 = 0.1;
 
+/// Default [`OuterAllocationParams::knot_smoothing`]: 0.05 rad (2.9°), below half the
+/// smallest knot spacing of Table 2's fits (0 to α_{l,0} = 0.135 rad, white wing).
+pub const DEFAULT_KNOT_SMOOTHING: f64 = 0.15;
+
+/// Pieces per smoothed knot zone `[k − w, k + w]`: the chords' slope steps are 1/32 of the
+/// kink's (near the fold at α_{d,0} even an eighth of it still showed as a step of ω̇_ref).
+const ZONE_PIECES: usize = 32;
+
 /// Parameters of the allocation.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct OuterAllocationParams {
@@ -96,6 +114,15 @@ pub struct OuterAllocationParams {
     pub max_iterations: usize,
     /// Below this reference speed the frame (38) is arbitrary (wing force < 1e-9 N), m/s.
     pub min_airspeed: f64,
+    /// Half-width `w` of the smoothing of each knot of the fits, rad (0: the fits as
+    /// printed). §3.3: "the piece-wise linear curves can be made smooth"; here each kink is
+    /// replaced by the parabola of the fit averaged over `[α − w, α + w]`, which joins the
+    /// lines with matching slope (C¹). Why: at a kink the solution α(t) of (42) has a kink
+    /// too, and near a fold of (41) (the drag knot α_{d,0} ≈ 64° while braking) its rate jumps
+    /// several-fold in one sample — a jump of the feed-forward rate of §3.4 that no rotor can
+    /// follow. Capped at 0.45 × the smallest knot spacing.
+    #[serde(default)]
+    pub knot_smoothing: f64,
 }
 
 impl OuterAllocationParams {
@@ -112,6 +139,7 @@ impl OuterAllocationParams {
             tolerance: 1e-9,
             max_iterations: 60,
             min_airspeed: 1e-6,
+            knot_smoothing: DEFAULT_KNOT_SMOOTHING,
         }
     }
 
@@ -130,6 +158,7 @@ impl OuterAllocationParams {
         check_param("max_thrust", self.max_thrust, true)?;
         check_param("tolerance", self.tolerance, true)?;
         check_param("min_airspeed", self.min_airspeed, true)?;
+        check_param("knot_smoothing", self.knot_smoothing, false)?;
         if self.max_iterations == 0 {
             return Err(invalid_parameter("max_iterations", 0, "must be >= 1"));
         }
@@ -140,7 +169,7 @@ impl OuterAllocationParams {
 }
 
 /// One piece of the α grid: `[lo, hi]` with the affine fits `C̄_WL = cl0 + cl1 α`,
-/// `C̄_WD = cd0 + cd1 α` valid on it.
+/// `C̄_WD = cd0 + cd1 α` valid on it (the chord of the smoothed fit).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 struct Piece {
     lo: f64,
@@ -189,25 +218,83 @@ impl OuterAllocationModel {
         cuts.extend(half.iter().map(|a| -a));
         cuts.sort_by(f64::total_cmp);
         cuts.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
+        // The kinks: (knot, slope jump of C̄_WL, of C̄_WD), each knot once on (−π, π].
+        let eps = 1e-9;
+        let kinks: Vec<(f64, f64, f64)> = cuts
+            .iter()
+            .filter(|&&k| k > -PI + 1e-12)
+            .filter_map(|&k| {
+                let (l, r) = (
+                    wing::coefficient_slopes(f, k - eps),
+                    wing::coefficient_slopes(f, k + eps),
+                );
+                let (dl, dd) = (r.lift - l.lift, r.drag - l.drag);
+                (params.knot_smoothing > 0.0 && dl.abs() + dd.abs() > 1e-12).then_some((k, dl, dd))
+            })
+            .collect();
+        // Each kink's half-width: at most 0.45 × the distance to its neighbouring kinks, so
+        // that the zones stay apart.
+        let kinks: Vec<(f64, f64, f64, f64)> = kinks
+            .iter()
+            .enumerate()
+            .map(|(i, &(k, dl, dd))| {
+                let n = kinks.len();
+                let (prev, next) = (kinks[(i + n - 1) % n].0, kinks[(i + 1) % n].0);
+                let gap = wrap(k - prev).abs().min(wrap(next - k).abs());
+                let gap = if n == 1 { TAU } else { gap };
+                (k, params.knot_smoothing.min(0.45 * gap), dl, dd)
+            })
+            .collect();
+        // The smoothed fit: C̄ + Σ Δs φ(α − k), φ(x) = (x + w)²/(4w) − max(x, 0) on |x| < w
+        // (the ramp averaged over the window, minus the ramp).
+        let smoothed = |alpha: f64| {
+            let c = wing::coefficients(f, alpha);
+            let (mut lift, mut drag) = (c.lift, c.drag);
+            for &(k, w, dl, dd) in &kinks {
+                let x = wrap(alpha - k);
+                if x.abs() < w {
+                    let phi = (x + w) * (x + w) / (4.0 * w) - x.max(0.0);
+                    lift += dl * phi;
+                    drag += dd * phi;
+                }
+            }
+            (lift, drag)
+        };
+        let mut edges = cuts.clone();
+        for &(k, w, _, _) in &kinks {
+            for j in 0..=ZONE_PIECES {
+                let a = k - w + 2.0 * w * j as f64 / ZONE_PIECES as f64;
+                edges.push(if a > PI {
+                    a - TAU
+                } else if a < -PI {
+                    a + TAU
+                } else {
+                    a
+                });
+            }
+        }
+        edges.push(-PI);
+        edges.sort_by(f64::total_cmp);
+        edges.dedup_by(|a, b| (*a - *b).abs() < 1e-12);
         let mut pieces = Vec::new();
-        for w in cuts.windows(2) {
-            let (a, b) = (w[0], w[1]);
+        for e in edges.windows(2) {
+            let (a, b) = (e[0], e[1]);
             let n = ((b - a) / MAX_PIECE_WIDTH).ceil().max(1.0) as usize;
             for k in 0..n {
                 let lo = a + (b - a) * k as f64 / n as f64;
                 let hi = a + (b - a) * (k + 1) as f64 / n as f64;
-                // The fits are affine between knots: two interior samples give the line.
-                let (x1, x2) = (lo + 0.25 * (hi - lo), lo + 0.75 * (hi - lo));
-                let (c1, c2) = (wing::coefficients(f, x1), wing::coefficients(f, x2));
-                let cl1 = (c2.lift - c1.lift) / (x2 - x1);
-                let cd1 = (c2.drag - c1.drag) / (x2 - x1);
+                // The chord of the (smoothed) fit: exact where it is affine, the interpolant
+                // of its parabola in a knot's zone.
+                let ((l1, d1), (l2, d2)) = (smoothed(lo), smoothed(hi));
+                let cl1 = (l2 - l1) / (hi - lo);
+                let cd1 = (d2 - d1) / (hi - lo);
                 pieces.push(Piece {
                     lo,
                     hi,
                     sc_lo: lo.sin_cos(),
                     sc_hi: hi.sin_cos(),
-                    cl: (c1.lift - cl1 * x1, cl1),
-                    cd: (c1.drag - cd1 * x1, cd1),
+                    cl: (l1 - cl1 * lo, cl1),
+                    cd: (d1 - cd1 * lo, cd1),
                 });
             }
         }
@@ -229,19 +316,28 @@ impl OuterAllocationModel {
 
     fn piece_index(&self, alpha: f64) -> usize {
         let a = wrap(alpha);
+        // The first piece with a <= hi (pieces are sorted and contiguous).
         self.pieces
-            .iter()
-            .position(|p| a <= p.hi)
-            .unwrap_or(self.pieces.len() - 1)
+            .partition_point(|p| p.hi < a)
+            .min(self.pieces.len() - 1)
+    }
+
+    /// The mean coefficients `(C̄_WL, C̄_WD)` the allocation solves with: the fits (19)–(20),
+    /// smoothed at the knots by [`OuterAllocationParams::knot_smoothing`] (in a knot's zone
+    /// the chords of its parabola over 32 pieces).
+    pub fn lift_drag(&self, alpha: f64) -> (f64, f64) {
+        let a = wrap(alpha);
+        let p = &self.pieces[self.piece_index(a)];
+        (p.cl.0 + p.cl.1 * a, p.cd.0 + p.cd.1 * a)
     }
 
     /// (41): `(f_x, f_z)` for thrust `thrust` (N) and angle of attack `alpha` (rad) at
-    /// `airspeed` (m/s), with the mean fits (19)–(20).
+    /// `airspeed` (m/s), with the mean fits (19)–(20) as [`lift_drag`](Self::lift_drag).
     pub fn plane_force(&self, thrust: f64, alpha: f64, airspeed: f64) -> Vector2<f64> {
-        let c = wing::coefficients(&self.params.wing, alpha);
+        let (lift, drag) = self.lift_drag(alpha);
         let qs = self.dynamic_pressure_area(airspeed);
         let (s, co) = alpha.sin_cos();
-        Vector2::new(-c.drag * qs + thrust * co, c.lift * qs + thrust * s)
+        Vector2::new(-drag * qs + thrust * co, lift * qs + thrust * s)
     }
 
     /// Solves (42) for `(T, α)` given the desired `(f_x, f_z)` (any sign of `f_z`) and the
@@ -686,10 +782,78 @@ mod tests {
         t + qs * (s.lift * a.cos() + s.drag * a.sin())
     }
 
+    /// The model on the fits as printed (no knot smoothing).
+    fn exact_model(p: &AnnularParams) -> OuterAllocationModel {
+        OuterAllocationModel::new(OuterAllocationParams {
+            knot_smoothing: 0.0,
+            ..OuterAllocationParams::from_vehicle(p)
+        })
+        .unwrap()
+    }
+
+    #[test]
+    fn knot_smoothing_is_c1_and_leaves_the_fits_elsewhere() {
+        for p in [AnnularParams::white(), AnnularParams::blue()] {
+            let m = OuterAllocationModel::from_vehicle(&p).unwrap();
+            let f = &p.wing;
+            let knots = [
+                0.0,
+                f.alpha_l0,
+                f.alpha_l1,
+                f.alpha_d0,
+                FRAC_PI_2,
+                PI - f.alpha_d0,
+                PI - f.alpha_l1,
+                PI - f.alpha_l0,
+                PI,
+            ];
+            let near = |a: f64| {
+                knots.iter().any(|k| {
+                    wrap(a - k).abs() < DEFAULT_KNOT_SMOOTHING
+                        || wrap(a + k).abs() < DEFAULT_KNOT_SMOOTHING
+                })
+            };
+            // The largest slope jump of the fits at a knot, and of the smoothed table between
+            // neighbouring pieces.
+            let mut fit_jump: f64 = 0.0;
+            for k in knots {
+                let (l, r) = (
+                    wing::coefficient_slopes(f, k - 1e-9),
+                    wing::coefficient_slopes(f, k + 1e-9),
+                );
+                fit_jump = fit_jump
+                    .max((r.drag - l.drag).abs())
+                    .max((r.lift - l.lift).abs());
+            }
+            let mut table_jump: f64 = 0.0;
+            for w in m.pieces.windows(2) {
+                table_jump = table_jump
+                    .max((w[1].cl.1 - w[0].cl.1).abs())
+                    .max((w[1].cd.1 - w[0].cd.1).abs());
+            }
+            assert!(fit_jump > 0.5, "{fit_jump}");
+            // Each kink spread over ZONE_PIECES pieces: no slope jump above 1/16 of the fits'.
+            assert!(table_jump <= fit_jump / 16.0, "{table_jump} vs {fit_jump}");
+            for k in 0..=20_000 {
+                let a = -PI + TAU * k as f64 / 20_000.0;
+                let (lift, drag) = m.lift_drag(a);
+                let c = wing::coefficients(f, a);
+                if near(a) {
+                    // Within the parabola's offset Δs w / 4 of the kink.
+                    let bound = fit_jump * DEFAULT_KNOT_SMOOTHING / 4.0 + 1e-9;
+                    assert!((lift - c.lift).abs() <= bound && (drag - c.drag).abs() <= bound);
+                } else {
+                    assert_relative_eq!(lift, c.lift, epsilon = 1e-10);
+                    assert_relative_eq!(drag, c.drag, epsilon = 1e-10);
+                }
+            }
+        }
+    }
+
     #[test]
     fn table_of_pieces_reproduces_the_fits() {
         for p in [AnnularParams::white(), AnnularParams::blue()] {
-            let m = OuterAllocationModel::from_vehicle(&p).unwrap();
+            let m = exact_model(&p);
             for k in 0..=10_000 {
                 let a = -PI + TAU * k as f64 / 10_000.0;
                 let pc = &m.pieces[m.piece_index(a)];
@@ -810,7 +974,7 @@ mod tests {
     fn outer_allocation_matches_the_wing_model_in_3d() {
         // Independent check with vtol_models' wing loads: R F̄_W(−Rᵀ v) + R (0, 0, T) = m (a − g).
         let vehicle = AnnularParams::white();
-        let m = OuterAllocationModel::from_vehicle(&vehicle).unwrap();
+        let m = exact_model(&vehicle);
         let cases = [
             (Vector3::new(10.0, 0.0, 0.0), Vector3::zeros()), // level cruise at 10 m/s
             (Vector3::new(0.0, 7.0, -2.0), Vector3::new(1.0, -0.5, 0.3)),

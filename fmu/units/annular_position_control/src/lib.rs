@@ -58,6 +58,7 @@
 //! | 62–64 | `gravity[3]` m/s², NED | parameter |
 //! | 65 | `feedforward_filter` s | parameter |
 //! | 66 | `max_feedforward_angular_acceleration` rad/s² | parameter |
+//! | 67 | `knot_smoothing` rad | parameter |
 
 use fmu_export::{
     Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
@@ -107,6 +108,7 @@ pub const ALLOCATION_MAX_ITERATIONS: Vr = 61;
 pub const GRAVITY: Vr = 62;
 pub const FEEDFORWARD_FILTER: Vr = 65;
 pub const MAX_FEEDFORWARD_ANGULAR_ACCELERATION: Vr = 66;
+pub const KNOT_SMOOTHING: Vr = 67;
 
 /// `allocation_status`: both allocations solved.
 pub const STATUS_OK: i32 = 0;
@@ -174,6 +176,7 @@ pub fn allocation_params(v: &Values) -> Result<OuterAllocationParams, Error> {
         max_thrust: v.real(MAX_THRUST),
         tolerance: v.real(ALLOCATION_TOLERANCE),
         max_iterations: iterations as usize,
+        knot_smoothing: v.real(KNOT_SMOOTHING),
         ..OuterAllocationParams::from_vehicle(&veh)
     };
     p.validate().map_err(|e| lib_error(&e))?;
@@ -273,6 +276,7 @@ impl Unit for PositionControl {
         .var(integer("allocation_max_iterations", ALLOCATION_MAX_ITERATIONS, alloc.max_iterations as i32).min(1.0).describe("Newton/bisection iterations per bracket of the allocation"))
         .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).components(NED).describe("Gravity g, world NED"))
         .var(real("feedforward_filter", FEEDFORWARD_FILTER, "s").parameter().start(ff.filter_time_constant).min(0.0).describe("Time constant of the first-order low-pass on the feed-forward body rate (its difference is the feed-forward angular acceleration), against the kinks of the wing fit; 0 = plain backward differencing"))
+        .var(real("knot_smoothing", KNOT_SMOOTHING, "rad").parameter().start(alloc.knot_smoothing).min(0.0).describe("Half-width of the smoothing of each knot of the wing fits (19)-(20) in the allocation (sec. 3.3), capped at 0.45 x the distance to the next knot; 0 = the fits as printed"))
         .var(real("max_feedforward_angular_acceleration", MAX_FEEDFORWARD_ANGULAR_ACCELERATION, "rad/s2").parameter().start(ff.max_angular_acceleration).min(0.0).describe("Bound on the norm of the feed-forward angular acceleration (set it large to disable)"))
     }
 
