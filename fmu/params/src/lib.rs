@@ -296,7 +296,26 @@ pub fn attitude_input(
 /// selector (0 white, 1 blue wing) and the library's parameter errors.
 pub mod annular {
     use super::*;
+    use vtol_controllers::annular::AnnularError;
     use vtol_models::annular::{AnnularParams, ParamError};
+
+    /// A `vtol_controllers::annular` error as an FMU error. A parameter error names the FMU
+    /// variable: `renames` maps the library's field names to the unit's, `(library, fmu)`.
+    pub fn controller_error(e: &AnnularError, renames: &[(&str, &str)]) -> Error {
+        if let AnnularError::InvalidParameter {
+            name,
+            value,
+            reason,
+        } = e
+        {
+            let fmu = renames
+                .iter()
+                .find(|(lib, _)| lib == name)
+                .map_or(*name, |(_, fmu)| fmu);
+            return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
+        }
+        Error::new(e.to_string().replace('`', "'"))
+    }
 
     /// A `vtol_models::annular` parameter error as an FMU error naming the variable.
     pub fn param_error(e: ParamError) -> Error {

@@ -103,20 +103,9 @@ pub fn attitude_params(v: &Values) -> Result<AttitudeParams, Error> {
     Ok(p)
 }
 
+/// A library error as an FMU error, the parameter named as the FMU names it.
 fn lib_error(e: &AnnularError) -> Error {
-    if let AnnularError::InvalidParameter {
-        name,
-        value,
-        reason,
-    } = e
-    {
-        let fmu = match *name {
-            "k_d" => "rate_damping",
-            n => n,
-        };
-        return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
-    }
-    Error::new(e.to_string().replace('`', "'"))
+    unit_params::annular::controller_error(e, &[("k_d", "rate_damping")])
 }
 
 /// A quaternion input, `None` if it is (near) zero.

@@ -106,16 +106,9 @@ pub fn solver_params(v: &Values) -> Result<InnerAllocationParams, Error> {
     Ok(p)
 }
 
+/// A library error as an FMU error, the parameter named as the FMU names it.
 fn lib_error(e: &AnnularError) -> Error {
-    if let AnnularError::InvalidParameter {
-        name,
-        value,
-        reason,
-    } = e
-    {
-        return Error::new(format!("parameter '{name}' = {value}: {reason}"));
-    }
-    Error::new(e.to_string().replace('`', "'"))
+    unit_params::annular::controller_error(e, &[])
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -109,20 +109,9 @@ pub fn gains(v: &Values) -> Result<MotorGains, Error> {
     Ok(g)
 }
 
+/// A library error as an FMU error, the parameter named as the FMU names it.
 fn lib_error(e: &AnnularError) -> Error {
-    if let AnnularError::InvalidParameter {
-        name,
-        value,
-        reason,
-    } = e
-    {
-        let fmu = match *name {
-            "ki" => "integral_time",
-            n => n,
-        };
-        return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
-    }
-    Error::new(e.to_string().replace('`', "'"))
+    unit_params::annular::controller_error(e, &[("ki", "integral_time")])
 }
 
 #[derive(Clone, Debug, Serialize, Deserialize)]

@@ -185,25 +185,21 @@ pub fn allocation_params(v: &Values) -> Result<OuterAllocationParams, Error> {
 
 /// A library error as an FMU error, the parameter named as the FMU names it.
 fn lib_error(e: &AnnularError) -> Error {
-    if let AnnularError::InvalidParameter {
-        name,
-        value,
-        reason,
-    } = e
-    {
-        let fmu = match *name {
-            "tolerance" => "allocation_tolerance",
-            "max_iterations" => "allocation_max_iterations",
-            "kp" => "kp_frequency",
-            "ki" => "ki_frequency",
-            "integral_limit" => "max_integral_accel",
-            "filter_time_constant" => "feedforward_filter",
-            "max_angular_acceleration" => "max_feedforward_angular_acceleration",
-            n => n,
-        };
-        return Error::new(format!("parameter '{fmu}' = {value}: {reason}"));
-    }
-    Error::new(e.to_string().replace('`', "'"))
+    unit_params::annular::controller_error(
+        e,
+        &[
+            ("tolerance", "allocation_tolerance"),
+            ("max_iterations", "allocation_max_iterations"),
+            ("kp", "kp_frequency"),
+            ("ki", "ki_frequency"),
+            ("integral_limit", "max_integral_accel"),
+            ("filter_time_constant", "feedforward_filter"),
+            (
+                "max_angular_acceleration",
+                "max_feedforward_angular_acceleration",
+            ),
+        ],
+    )
 }
 
 fn write_quat(v: &mut Values, vr: Vr, q: &UnitQuaternion<f64>) {
