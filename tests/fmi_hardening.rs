@@ -1720,6 +1720,34 @@ fn hostile_arguments(id: &str) -> Vec<String> {
         }
     }
     fails.extend(hostile_instantiations(&fmu));
+    fails.extend(after_foreign_states(&fmu));
+    fails
+}
+
+/// The states of every other unit handed over as bytes, and the instance then used as usual:
+/// refused or not, no call may end in a panic.
+fn after_foreign_states(fmu: &Fmu) -> Vec<String> {
+    let mut fails = Vec::new();
+    for other in units().iter().filter(|u| **u != fmu.id) {
+        let source = Fmu::load(other);
+        let bytes = running(&source, CS, "foreign-bytes").state_bytes();
+        let inst = running(fmu, CS, "after-foreign");
+        let mut state: FmuState = std::ptr::null_mut();
+        if inst.deserialize(&bytes, &mut state) == OK {
+            inst.set_fmu_state(state);
+            inst.free_fmu_state(&mut state);
+            let t = STEP * 10.0;
+            watched(
+                || format!("{}: after the state of {other}", fmu.id),
+                || {
+                    inst.get_reals(&fmu.real_vrs());
+                    inst.do_step(t, STEP);
+                    inst.get_reals(&fmu.real_vrs());
+                },
+            );
+        }
+        fails.extend(log_problems(&inst));
+    }
     fails
 }
 
