@@ -20,10 +20,10 @@ use std::path::Path;
 const STEP: f64 = 1e-3;
 /// Outputs that measure wall-clock time (the MPC's solve time): excluded from comparisons.
 const WALL_CLOCK_OUTPUTS: [&str; 1] = ["solve_time"];
-/// Sampled units whose sample is a function of the inputs and the sample time only: they jump
-/// over samples, so any finite step works.
-const MEMORYLESS_SAMPLERS: [&str; 2] = ["flatness/default", "sensors/white"];
-
+/// Sampled units whose sample is a function of the inputs and the sample time only, by
+/// construction: they jump over samples, so any finite step works. (Other sampled units may
+/// declare the same; their jumps are checked against stepping every sample.)
+const MEMORYLESS_SAMPLERS: [&str; 1] = ["sensors/white"];
 /// Nominal sensor noise (2 cm, 5 cm/s, 0.5°, 0.5°/s) so that every sample differs.
 const NOISY_SENSORS: [(&str, &str); 4] = [
     ("position_std", "0.02"),
