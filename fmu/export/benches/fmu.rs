@@ -9,7 +9,11 @@ use fmi::traits::{FmiImport, FmiInstance};
 use std::path::PathBuf;
 
 fn fmu(id: &str) -> Fmi2Import {
-    let path = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join(format!("../../target/fmu/{id}.fmu"));
+    // Where `cargo xtask fmus` wrote them: `$CARGO_TARGET_DIR/fmu`, else the workspace's target/.
+    let target = std::env::var_os("CARGO_TARGET_DIR")
+        .map(PathBuf::from)
+        .unwrap_or_else(|| PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../../target"));
+    let path = target.join(format!("fmu/{id}.fmu"));
     fmi::import::from_path(&path)
         .unwrap_or_else(|e| panic!("{}: {e} (run `cargo xtask fmus`)", path.display()))
 }
