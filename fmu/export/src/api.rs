@@ -1,15 +1,17 @@
 //! The FMI 2.0 C API, generic over the unit. [`crate::export_fmi2!`] defines the `fmi2*`
 //! symbols as one-line calls into these functions.
 //!
-//! Every function checks its arguments and the state machine, runs inside `catch_unwind`, and
-//! reports failures through the FMI logger with the function and variable named.
+//! Every function checks its arguments and the state machine, runs inside `catch_unwind`
+//! ([`crate::guard`]), and reports failures through the FMI logger with the function and
+//! variable named.
 
 use crate::description::Description;
 use crate::ffi::*;
-use crate::instance::{Instance, Interface, Mode, Snapshot, allowed};
-use crate::{Error, Exported, Log, resources};
+use crate::guard::{guarded, install_hook};
+use crate::instance::{Instance, Interface, Mode, allowed};
+use crate::state::{StateBox, StateHeader};
+use crate::{Error, Exported, Log, clip, resources, state};
 use std::ffi::{CStr, CString, c_char};
-use std::panic::{AssertUnwindSafe, catch_unwind};
 
 pub fn get_types_platform() -> *const c_char {
     c"default".as_ptr()
@@ -30,11 +32,11 @@ unsafe fn with<U: Exported>(
         return Status::Error;
     }
     let inst = c as *mut Instance<U>;
-    let result = catch_unwind(AssertUnwindSafe(|| {
+    let result = guarded(|| {
         let inst = unsafe { &mut *inst };
         inst.check_mode(modes, function)?;
         f(inst)
-    }));
+    });
     let inst = unsafe { &mut *inst };
     match result {
         Ok(Ok(status)) => status,
@@ -43,14 +45,11 @@ unsafe fn with<U: Exported>(
             Status::Error
         }
         Err(panic) => {
-            let what = panic
-                .downcast_ref::<&str>()
-                .map(|s| s.to_string())
-                .or_else(|| panic.downcast_ref::<String>().cloned())
-                .unwrap_or_else(|| "unknown".into());
+            // A bug in the FMU, never a user error: the instance must be reset.
             inst.mode = Mode::Error;
-            inst.log.error(&format!(
-                "{function}: internal error ({what}); the instance must be reset"
+            inst.log.fatal(&format!(
+                "{function}: internal error ({}); the instance must be reset",
+                clip(&panic)
             ));
             Status::Error
         }
@@ -120,10 +119,11 @@ pub unsafe fn instantiate<U: Exported>(
     _visible: Boolean,
     logging_on: Boolean,
 ) -> Component {
-    let result = catch_unwind(AssertUnwindSafe(|| unsafe {
-        let callbacks = (!functions.is_null()).then(|| *functions);
-        let name = string_arg(instance_name).unwrap_or_default();
-        let log = Log::new(callbacks, &name, logging_on != FALSE);
+    install_hook();
+    let callbacks = (!functions.is_null()).then(|| unsafe { *functions });
+    let name = unsafe { string_arg(instance_name) }.unwrap_or_default();
+    let log = Log::new(callbacks, &name, logging_on != FALSE);
+    let result = guarded(|| unsafe {
         let fail = |msg: String| {
             log.error(&format!("fmi2Instantiate: {msg}"));
             std::ptr::null_mut()
@@ -147,8 +147,9 @@ pub unsafe fn instantiate<U: Exported>(
             Some(g) if g == desc.guid => {}
             Some(g) => {
                 return fail(format!(
-                    "GUID '{g}' does not match this binary's '{}' (modelDescription.xml and binary \
+                    "GUID '{}' does not match this binary's '{}' (modelDescription.xml and binary \
                      from different builds?)",
+                    clip(&g),
                     desc.guid
                 ));
             }
@@ -167,8 +168,14 @@ pub unsafe fn instantiate<U: Exported>(
         ));
         let inst = Box::new(Instance::<U>::new(desc, interface, log.clone(), resources));
         Box::into_raw(inst) as Component
-    }));
-    result.unwrap_or(std::ptr::null_mut())
+    });
+    result.unwrap_or_else(|panic| {
+        log.fatal(&format!(
+            "fmi2Instantiate: internal error ({})",
+            clip(&panic)
+        ));
+        std::ptr::null_mut()
+    })
 }
 
 /// # Safety
@@ -177,24 +184,29 @@ pub unsafe fn free_instance<U: Exported>(c: Component) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| unsafe {
+    let _ = guarded(|| unsafe {
         drop(Box::from_raw(c as *mut Instance<U>));
-    }));
+    });
 }
 
 /// # Safety
 /// `c` from `instantiate::<U>`.
 pub unsafe fn setup_experiment<U: Exported>(
     c: Component,
-    _tolerance_defined: Boolean,
-    _tolerance: Real,
+    tolerance_defined: Boolean,
+    tolerance: Real,
     start_time: Real,
-    _stop_time_defined: Boolean,
-    _stop_time: Real,
+    stop_time_defined: Boolean,
+    stop_time: Real,
 ) -> Status {
     unsafe {
         with::<U>(c, "fmi2SetupExperiment", allowed::INSTANTIATED, |inst| {
-            inst.setup_experiment(start_time).map(ok)
+            inst.setup_experiment(
+                (tolerance_defined != FALSE).then_some(tolerance),
+                start_time,
+                (stop_time_defined != FALSE).then_some(stop_time),
+            )
+            .map(ok)
         })
     }
 }
@@ -390,6 +402,11 @@ pub unsafe fn set_string<U: Exported>(
     }
 }
 
+/// The identity every FMU state of this instance carries ([`crate::state`]).
+fn header<U: Exported>(inst: &Instance<U>) -> StateHeader {
+    StateHeader::new(inst.desc, inst.interface)
+}
+
 /// # Safety
 /// `state` points to a state pointer (null for a new state).
 pub unsafe fn get_fmu_state<U: Exported>(c: Component, state: *mut FmuState) -> Status {
@@ -398,11 +415,12 @@ pub unsafe fn get_fmu_state<U: Exported>(c: Component, state: *mut FmuState) -> 
             if state.is_null() {
                 return Err(Error::new("FMUstate argument is null"));
             }
-            let snap = inst.snapshot();
+            let snapshot = inst.snapshot();
             if (*state).is_null() {
-                *state = Box::into_raw(Box::new(snap)) as FmuState;
+                let boxed = Box::new(StateBox::new(header(inst), snapshot));
+                *state = Box::into_raw(boxed) as FmuState;
             } else {
-                *(*state as *mut Snapshot<U>) = snap;
+                StateBox::<U>::from_ptr(*state, &header(inst))?.snapshot = snapshot;
             }
             Ok(Status::Ok)
         })
@@ -414,10 +432,8 @@ pub unsafe fn get_fmu_state<U: Exported>(c: Component, state: *mut FmuState) -> 
 pub unsafe fn set_fmu_state<U: Exported>(c: Component, state: FmuState) -> Status {
     unsafe {
         with::<U>(c, "fmi2SetFMUstate", allowed::STATE, |inst| {
-            if state.is_null() {
-                return Err(Error::new("FMUstate is null"));
-            }
-            inst.restore(&*(state as *const Snapshot<U>));
+            let saved = StateBox::<U>::from_ptr(state, &header(inst))?;
+            inst.restore(&saved.snapshot);
             Ok(Status::Ok)
         })
     }
@@ -427,9 +443,9 @@ pub unsafe fn set_fmu_state<U: Exported>(c: Component, state: FmuState) -> Statu
 /// `state` from `get_fmu_state::<U>`; set to null on return.
 pub unsafe fn free_fmu_state<U: Exported>(c: Component, state: *mut FmuState) -> Status {
     unsafe {
-        with::<U>(c, "fmi2FreeFMUstate", allowed::STATE, |_| {
+        with::<U>(c, "fmi2FreeFMUstate", allowed::STATE, |inst| {
             if !state.is_null() && !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Snapshot<U>));
+                StateBox::<U>::free(*state, &header(inst))?;
                 *state = std::ptr::null_mut();
             }
             Ok(Status::Ok)
@@ -445,11 +461,13 @@ pub unsafe fn serialized_fmu_state_size<U: Exported>(
     size: *mut usize,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2SerializedFMUstateSize", allowed::STATE, |_| {
-            if state.is_null() || size.is_null() {
-                return Err(Error::new("null argument"));
+        with::<U>(c, "fmi2SerializedFMUstateSize", allowed::STATE, |inst| {
+            if size.is_null() {
+                return Err(Error::new("size argument is null"));
             }
-            *size = (*(state as *const Snapshot<U>)).serialize()?.len();
+            let saved = StateBox::<U>::from_ptr(state, &header(inst))?;
+            let guid = &inst.desc.guid;
+            *size = state::serialize(&saved.snapshot, guid, inst.interface)?.len();
             Ok(Status::Ok)
         })
     }
@@ -464,11 +482,9 @@ pub unsafe fn serialize_fmu_state<U: Exported>(
     size: usize,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2SerializeFMUstate", allowed::STATE, |_| {
-            if state.is_null() {
-                return Err(Error::new("FMUstate is null"));
-            }
-            let data = (*(state as *const Snapshot<U>)).serialize()?;
+        with::<U>(c, "fmi2SerializeFMUstate", allowed::STATE, |inst| {
+            let saved = StateBox::<U>::from_ptr(state, &header(inst))?;
+            let data = state::serialize(&saved.snapshot, &inst.desc.guid, inst.interface)?;
             if data.len() > size {
                 return Err(Error::new(format!(
                     "buffer of {size} bytes is smaller than the state ({} bytes)",
@@ -482,7 +498,7 @@ pub unsafe fn serialize_fmu_state<U: Exported>(
 }
 
 /// # Safety
-/// `bytes` holds `size` bytes; `state` writable.
+/// `bytes` holds `size` bytes; `state` writable (null, or a state of this FMU to overwrite).
 pub unsafe fn de_serialize_fmu_state<U: Exported>(
     c: Component,
     bytes: *const Byte,
@@ -490,15 +506,19 @@ pub unsafe fn de_serialize_fmu_state<U: Exported>(
     state: *mut FmuState,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2DeSerializeFMUstate", allowed::STATE, |_| {
+        with::<U>(c, "fmi2DeSerializeFMUstate", allowed::STATE, |inst| {
             if state.is_null() {
                 return Err(Error::new("FMUstate argument is null"));
             }
-            let snap = Snapshot::<U>::deserialize(slice(bytes as *const u8, size)?)?;
-            if !(*state).is_null() {
-                drop(Box::from_raw(*state as *mut Snapshot<U>));
+            let bytes = slice(bytes as *const u8, size)?;
+            let snapshot = state::deserialize::<U>(bytes, &inst.desc.guid, inst.interface)?;
+            snapshot.check_fits(inst.desc, inst.interface)?;
+            if (*state).is_null() {
+                let boxed = Box::new(StateBox::new(header(inst), snapshot));
+                *state = Box::into_raw(boxed) as FmuState;
+            } else {
+                StateBox::<U>::from_ptr(*state, &header(inst))?.snapshot = snapshot;
             }
-            *state = Box::into_raw(Box::new(snap)) as FmuState;
             Ok(Status::Ok)
         })
     }
@@ -737,8 +757,9 @@ pub unsafe fn do_step<U: Exported>(
     unsafe {
         with::<U>(c, "fmi2DoStep", allowed::STEP, |inst| {
             require(inst, Interface::CoSimulation, "fmi2DoStep")?;
-            inst.check_step(t, h)?;
-            inst.step(t, h).map(ok).inspect_err(|_| {
+            // Refused before any work: the instance stays as it was, in stepComplete.
+            let plan = inst.plan_step(t, h)?;
+            inst.step(t, h, plan).map(ok).inspect_err(|_| {
                 // The step failed part-way: only get, reset, set-FMU-state and free remain.
                 inst.mode = Mode::Error;
             })
@@ -766,7 +787,8 @@ pub unsafe fn get_status<U: Exported>(
     _value: *mut Status,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2GetStatus", allowed::CS_STATUS, |_| {
+        with::<U>(c, "fmi2GetStatus", allowed::CS_STATUS, |inst| {
+            require(inst, Interface::CoSimulation, "fmi2GetStatus")?;
             Err(Error::new(
                 "fmi2DoStepStatus is only defined after fmi2Pending, which this FMU never returns",
             ))
@@ -787,6 +809,7 @@ pub unsafe fn get_real_status<U: Exported>(
             "fmi2GetRealStatus",
             allowed::CS_STATUS | Mode::Error as u32,
             |inst| {
+                require(inst, Interface::CoSimulation, "fmi2GetRealStatus")?;
                 if kind != LAST_SUCCESSFUL_TIME || value.is_null() {
                     return Err(Error::new(format!(
                         "status kind {kind} is not a Real status"
@@ -807,7 +830,8 @@ pub unsafe fn get_integer_status<U: Exported>(
     _value: *mut Integer,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2GetIntegerStatus", allowed::CS_STATUS, |_| {
+        with::<U>(c, "fmi2GetIntegerStatus", allowed::CS_STATUS, |inst| {
+            require(inst, Interface::CoSimulation, "fmi2GetIntegerStatus")?;
             Err(Error::new(format!(
                 "status kind {kind} is not an Integer status"
             )))
@@ -823,7 +847,8 @@ pub unsafe fn get_boolean_status<U: Exported>(
     value: *mut Boolean,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2GetBooleanStatus", allowed::CS_STATUS, |_| {
+        with::<U>(c, "fmi2GetBooleanStatus", allowed::CS_STATUS, |inst| {
+            require(inst, Interface::CoSimulation, "fmi2GetBooleanStatus")?;
             if kind != TERMINATED || value.is_null() {
                 return Err(Error::new(format!(
                     "status kind {kind} is not a Boolean status"
@@ -843,7 +868,8 @@ pub unsafe fn get_string_status<U: Exported>(
     _value: *mut FmiString,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2GetStringStatus", allowed::CS_STATUS, |_| {
+        with::<U>(c, "fmi2GetStringStatus", allowed::CS_STATUS, |inst| {
+            require(inst, Interface::CoSimulation, "fmi2GetStringStatus")?;
             Err(Error::new(format!(
                 "status kind {kind}: no pending step (never asynchronous)"
             )))

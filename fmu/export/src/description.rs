@@ -3,6 +3,7 @@
 use crate::model::{Causality, Initial, Kind, ModelInfo, Variability, Variable, Vr};
 use serde::Serialize;
 use std::collections::{BTreeMap, HashMap, HashSet};
+use std::ops::Range;
 
 /// Which array of the value store a variable lives in.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash)]
@@ -35,7 +36,32 @@ pub struct Description {
     pub derivatives: Vec<Vr>,
     /// Nominal values of the states.
     pub state_nominals: Vec<f64>,
+    /// The 64-bit checksum of the GUID, the identity in the header of in-memory FMU states.
+    pub guid_hash: u64,
+    /// Every Real the unit computes (outputs, locals with the states and derivatives,
+    /// calculated parameters) as runs of consecutive value references: what the finiteness
+    /// check after an evaluation and at the end of a Co-Simulation step scans (inputs and
+    /// parameters are checked when they are set).
+    pub computed: Vec<Range<usize>>,
+    /// The states alone, checked after every RK4 substep but the last of a step's segment.
+    pub state_runs: Vec<Range<usize>>,
+    /// Lengths of the value store's Real, Integer, Boolean and String arrays.
+    pub shape: [usize; 4],
     xml: String,
+}
+
+/// Sorted, deduplicated value references as runs `a..b` of consecutive ones.
+fn runs(mut vrs: Vec<Vr>) -> Vec<Range<usize>> {
+    vrs.sort_unstable();
+    vrs.dedup();
+    let mut out: Vec<Range<usize>> = Vec::new();
+    for vr in vrs.into_iter().map(|v| v as usize) {
+        match out.last_mut() {
+            Some(r) if r.end == vr => r.end = vr + 1,
+            _ => out.push(vr..vr + 1),
+        }
+    }
+    out
 }
 
 pub(crate) fn var_type(v: &Variable) -> VarType {
@@ -50,6 +76,12 @@ pub(crate) fn var_type(v: &Variable) -> VarType {
 impl Description {
     /// Validate the declaration and derive everything from it. An `Err` names the problem.
     pub fn build(info: ModelInfo) -> Result<Self, String> {
+        let h = info.max_internal_step;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!(
+                "max_internal_step = {h} must be finite and > 0 (s)"
+            ));
+        }
         let mut lookup = HashMap::new();
         let mut names = HashSet::new();
         for (i, v) in info.variables.iter().enumerate() {
@@ -131,6 +163,22 @@ impl Description {
             }
         }
         let guid = guid(&info);
+        let guid_hash = crate::state::checksum(guid.as_bytes());
+        let computed_vrs: Vec<Vr> = info
+            .variables
+            .iter()
+            .filter(|v| {
+                v.is_real()
+                    && matches!(
+                        v.causality,
+                        Causality::Output | Causality::Local | Causality::CalculatedParameter
+                    )
+            })
+            .map(|v| v.vr)
+            .chain(states.iter().copied())
+            .collect();
+        let shape = crate::Values::from_starts(&info).shape();
+        let state_runs = runs(states.clone());
         let mut dense: [Vec<u32>; 4] = Default::default();
         for (&(ty, vr), &i) in &lookup {
             let table = &mut dense[ty as usize];
@@ -147,6 +195,10 @@ impl Description {
             states,
             derivatives,
             state_nominals,
+            guid_hash,
+            computed: runs(computed_vrs),
+            state_runs,
+            shape,
             xml: String::new(),
         };
         d.xml = d.render_xml()?;

@@ -2,9 +2,80 @@
 
 use crate::description::{Description, VarType};
 use crate::model::{Causality, Variability, Variable, Vr};
-use crate::{Error, Log, Setup, Unit, Values};
+use crate::{Error, Log, MAX_STEPS_PER_CALL, Setup, Unit, Values, time_eps};
 use serde::{Deserialize, Serialize};
+use std::ops::Range;
 use std::path::PathBuf;
+
+/// The largest sample index a step may reach: beyond 2^53 consecutive indices (and so sample
+/// instants) are no longer distinct in double precision.
+const MAX_SAMPLE_INDEX: f64 = 9_007_199_254_740_992.0;
+
+/// How `fmi2DoStep` will do a step it accepted ([`Instance::plan_step`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum StepPlan {
+    /// Integrate and take every sample, within [`MAX_STEPS_PER_CALL`].
+    Integrate,
+    /// A memoryless sampled unit: count the samples before this one as taken, then take it.
+    JumpTo(u64),
+}
+
+/// Are all of `values` finite? On the hot path of every step, so branch-free: `x · 0` is ±0 for
+/// a finite `x` and NaN for ±inf and NaN (IEEE 754, which the compiler may not fold away), and
+/// NaN survives every sum. Two independent sums compile to one vector operation per pair, with
+/// little set-up for the short runs a unit has.
+#[inline]
+fn all_finite(values: &[f64]) -> bool {
+    let (pairs, rest) = values.as_chunks::<2>();
+    let mut lanes = [0.0f64; 2];
+    for p in pairs {
+        lanes[0] += p[0] * 0.0;
+        lanes[1] += p[1] * 0.0;
+    }
+    let sum = rest.iter().fold(lanes[0] + lanes[1], |s, x| s + x * 0.0);
+    sum == 0.0
+}
+
+/// The first value reference in `runs` whose value is not finite.
+#[inline]
+fn first_non_finite(values: &Values, runs: &[Range<usize>]) -> Option<Vr> {
+    for r in runs {
+        let slice = values.reals.get(r.clone()).unwrap_or(&[]);
+        if !all_finite(slice) {
+            let i = slice.iter().position(|x| !x.is_finite()).unwrap_or(0);
+            return Some((r.start + i) as Vr);
+        }
+    }
+    None
+}
+
+/// RK4 substeps of `doStep` over `span`: `ceil(span / max_step)`, at least 1, as a float so that
+/// no span can overflow a cast (the caller bounds it by [`MAX_STEPS_PER_CALL`] first).
+pub fn substeps(span: f64, max_step: f64) -> f64 {
+    ((span / max_step) - 1e-9).ceil().max(1.0)
+}
+
+/// A number for a message: plain where a person reads it so, in exponent form when it is huge or
+/// tiny (Rust's `Display` writes 1e308 with 309 digits).
+pub fn num(x: f64) -> String {
+    let a = x.abs();
+    if a != 0.0 && a.is_finite() && !(1e-4..1e15).contains(&a) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
+/// A count of internal steps for a message: exact while it is an integer a person reads.
+fn count_text(n: f64) -> String {
+    if n < 1e15 {
+        format!("{n:.0}")
+    } else if n.is_finite() {
+        format!("{n:.3e}")
+    } else {
+        format!("more than {:.1e}", f64::MAX)
+    }
+}
 
 /// Whether the importer instantiated us for Model Exchange or Co-Simulation.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -54,7 +125,8 @@ pub mod allowed {
     pub const CS_STATUS: u32 = STEP | StepFailed as u32 | Terminated as u32;
 }
 
-/// What `fmi2GetFMUstate` saves and `fmi2SetFMUstate` restores.
+/// What `fmi2GetFMUstate` saves and `fmi2SetFMUstate` restores (behind the identity header of
+/// [`crate::state`]).
 #[derive(Clone, Serialize, Deserialize)]
 pub struct Snapshot<U> {
     mode: Mode,
@@ -129,10 +201,34 @@ impl<U: Unit> Instance<U> {
         }
     }
 
-    pub fn setup_experiment(&mut self, start_time: f64) -> Result<(), Error> {
+    /// `fmi2SetupExperiment`: the tolerance and stop time only when they are defined.
+    pub fn setup_experiment(
+        &mut self,
+        tolerance: Option<f64>,
+        start_time: f64,
+        stop_time: Option<f64>,
+    ) -> Result<(), Error> {
         if !start_time.is_finite() {
             return Err(Error::new(format!(
-                "fmi2SetupExperiment: startTime = {start_time} is not finite"
+                "startTime = {start_time} is not finite"
+            )));
+        }
+        let start = num(start_time);
+        if let Some(tol) = tolerance
+            && !(tol.is_finite() && tol >= 0.0)
+        {
+            return Err(Error::new(format!(
+                "tolerance = {} must be finite and >= 0 (toleranceDefined = true)",
+                num(tol)
+            )));
+        }
+        if let Some(stop) = stop_time
+            && !(stop.is_finite() && stop >= start_time)
+        {
+            return Err(Error::new(format!(
+                "stopTime = {} must be finite and >= startTime = {start} (stopTimeDefined = \
+                 true)",
+                num(stop)
             )));
         }
         self.start_time = start_time;
@@ -152,7 +248,16 @@ impl<U: Unit> Instance<U> {
     }
 
     /// Build the unit if parameters changed and evaluate it if inputs, states or time did.
+    #[inline]
     pub fn refresh(&mut self) -> Result<(), Error> {
+        if self.rebuild || self.stale || self.unit.is_none() {
+            self.rebuild_and_evaluate()
+        } else {
+            Ok(())
+        }
+    }
+
+    fn rebuild_and_evaluate(&mut self) -> Result<(), Error> {
         if self.rebuild || self.unit.is_none() {
             let setup = Setup {
                 values: &self.values,
@@ -167,9 +272,34 @@ impl<U: Unit> Instance<U> {
         if self.stale {
             let unit = self.unit.as_mut().expect("built above");
             unit.evaluate(self.time, &mut self.values, &self.log)?;
+            // A failed check leaves `stale` set: every later get evaluates and reports it again.
+            self.check_finite(&self.desc.computed, self.time)?;
             self.stale = false;
         }
         Ok(())
+    }
+
+    /// Every Real in `runs` must be finite after an evaluation; the error names the first
+    /// that is not. Scans only what the unit computed, without allocating.
+    #[inline]
+    fn check_finite(&self, runs: &[Range<usize>], t: f64) -> Result<(), Error> {
+        match first_non_finite(&self.values, runs) {
+            None => Ok(()),
+            Some(vr) => Err(self.non_finite(vr, t)),
+        }
+    }
+
+    #[cold]
+    fn non_finite(&self, vr: Vr, t: f64) -> Error {
+        let name = self
+            .desc
+            .variable(VarType::Real, vr)
+            .map_or("?", |v| v.name.as_str());
+        Error::new(format!(
+            "'{name}' became non-finite ({}) at t = {}",
+            self.values.real(vr),
+            num(t)
+        ))
     }
 
     fn variable(&self, ty: VarType, vr: Vr) -> Result<&'static Variable, Error> {
@@ -239,8 +369,9 @@ impl<U: Unit> Instance<U> {
             let (lo, hi) = v.bounds();
             if lo.is_some_and(|lo| x < lo) || hi.is_some_and(|hi| x > hi) {
                 return Err(Error::new(format!(
-                    "'{}' = {x} is outside its range [{}, {}]; value rejected",
+                    "'{}' = {} is outside its range [{}, {}]; value rejected",
                     v.name,
+                    num(x),
                     lo.map_or("-inf".into(), |l| l.to_string()),
                     hi.map_or("inf".into(), |h| h.to_string())
                 )));
@@ -309,11 +440,17 @@ impl<U: Unit> Instance<U> {
         for &vr in vrs {
             self.variable(VarType::Real, vr)?;
         }
-        if self.mode != Mode::Error && self.mode != Mode::Terminated {
+        let diagnosis = matches!(self.mode, Mode::Error | Mode::Terminated);
+        if !diagnosis {
             self.refresh()?;
         }
         for (o, &vr) in out.iter_mut().zip(vrs) {
             *o = self.values.real(vr);
+        }
+        // After an error the values are handed out as they are, for diagnosis, but never
+        // with fmi2OK when one of them is not a number.
+        if diagnosis && let Some(&vr) = vrs.iter().find(|&&vr| !self.values.real(vr).is_finite()) {
+            return Err(self.non_finite(vr, self.time));
         }
         Ok(())
     }
@@ -368,7 +505,7 @@ impl<U: Unit> Instance<U> {
 
     pub fn set_time(&mut self, t: f64) -> Result<(), Error> {
         if !t.is_finite() {
-            return Err(Error::new(format!("fmi2SetTime: time = {t} is not finite")));
+            return Err(Error::new(format!("time = {t} is not finite")));
         }
         if t != self.time {
             self.time = t;
@@ -442,6 +579,10 @@ impl<U: Unit> Instance<U> {
             self.log.event(&format!("time event at t = {}", self.time));
             unit.event_update(self.time, &mut self.values, &self.log)?;
             unit.evaluate(self.time, &mut self.values, &self.log)?;
+            if let Err(e) = self.check_finite(&self.desc.computed, self.time) {
+                self.stale = true;
+                return Err(e);
+            }
         }
         Ok(self.unit.as_ref().and_then(|u| u.next_event_time()))
     }
@@ -455,31 +596,123 @@ impl<U: Unit> Instance<U> {
     /// `fmi2DoStep`: integrate from `t` to `t + h` with the inputs held, in equal substeps no
     /// longer than the unit's maximum internal step, stopping at the unit's sample instants.
     pub fn do_step(&mut self, t: f64, h: f64) -> Result<(), Error> {
-        self.check_step(t, h)?;
-        self.step(t, h)
+        let plan = self.plan_step(t, h)?;
+        self.step(t, h, plan)
     }
 
     /// The arguments of `fmi2DoStep`: a rejected call leaves the instance as it was.
+    #[inline]
     pub fn check_step(&self, t: f64, h: f64) -> Result<(), Error> {
-        if !(h.is_finite() && h > 0.0) {
-            return Err(Error::new(format!(
-                "fmi2DoStep: communicationStepSize = {h} must be > 0"
-            )));
+        let t_end = t + h;
+        let ok = h.is_finite()
+            && h > 0.0
+            && t.is_finite()
+            && (t - self.time).abs() <= 1e-9 * t.abs().max(1.0)
+            && t_end.is_finite()
+            && t_end > t;
+        if ok {
+            Ok(())
+        } else {
+            Err(self.step_refused(t, h))
         }
-        if !t.is_finite() || (t - self.time).abs() > 1e-9 * t.abs().max(1.0) {
-            return Err(Error::new(format!(
-                "fmi2DoStep: currentCommunicationPoint = {t} does not match the FMU time {}",
-                self.time
-            )));
-        }
-        Ok(())
     }
 
-    /// Integrate from `t` to `t + h` (arguments already checked).
-    pub fn step(&mut self, t: f64, h: f64) -> Result<(), Error> {
+    /// Why [`Self::check_step`] refused `t` and `h`.
+    #[cold]
+    fn step_refused(&self, t: f64, h: f64) -> Error {
+        let (ts, hs) = (num(t), num(h));
+        Error::new(if !(h.is_finite() && h > 0.0) {
+            format!("communicationStepSize = {hs} must be finite and > 0")
+        } else if !t.is_finite() || (t - self.time).abs() > 1e-9 * t.abs().max(1.0) {
+            format!(
+                "currentCommunicationPoint = {ts} does not match the FMU time {}",
+                num(self.time)
+            )
+        } else if !(t + h).is_finite() {
+            format!(
+                "currentCommunicationPoint + communicationStepSize = {ts} + {hs} is not finite; \
+                 step refused"
+            )
+        } else {
+            format!(
+                "communicationStepSize = {hs} is too small to advance the time from t = {ts} (t + \
+                 h == t in double precision); step refused"
+            )
+        })
+    }
+
+    /// Everything `fmi2DoStep` checks before it does any work: the arguments, the outputs at
+    /// `t`, and the internal steps it needs against [`MAX_STEPS_PER_CALL`]. An `Err` leaves the
+    /// instance as it was (still usable in its mode).
+    #[inline]
+    pub fn plan_step(&mut self, t: f64, h: f64) -> Result<StepPlan, Error> {
+        self.check_step(t, h)?;
         self.refresh()?;
+        let desc = self.desc;
+        let t_end = t + h;
+        let max_step = desc.info.max_internal_step;
+        let has_states = !desc.states.is_empty();
+        let unit = self.unit.as_mut().expect("refreshed");
+        let due = unit
+            .next_event_time()
+            .is_some_and(|te| te - time_eps(te) <= t_end);
+        if !due {
+            // Without states a step is one evaluation at t + h.
+            if has_states {
+                bound(h, substeps(h, max_step), || {
+                    format!("RK4 substeps of at most {max_step} s")
+                })?;
+            }
+            return Ok(StepPlan::Integrate);
+        }
+        let memoryless = unit.sample_is_memoryless();
+        let Some(clock) = unit.sample_clock() else {
+            return Err(Error::new(format!(
+                "{} announces a time event before t + h = {} but exposes no sample clock \
+                 (Unit::sample_clock), so the step cannot be bounded; step refused",
+                desc.info.model_identifier,
+                num(t_end)
+            )));
+        };
+        let clock = *clock;
+        let last = clock.last_sample_before(t_end);
+        if last.is_nan() || last > MAX_SAMPLE_INDEX {
+            return Err(Error::new(format!(
+                "communicationStepSize = {} s reaches sample {} of period {} s; sample indices \
+                 stop at 2^53, where consecutive sample instants are no longer distinct; step \
+                 refused",
+                num(h),
+                count_text(last),
+                clock.period()
+            )));
+        }
+        if memoryless && !has_states {
+            return Ok(StepPlan::JumpTo(last as u64));
+        }
+        let samples = last - clock.samples() as f64;
+        let what = || format!("samples every {} s", clock.period());
+        bound(h, samples, what)?;
+        if has_states {
+            let n = samples + segment_substeps(&clock, last, t, t_end, max_step);
+            bound(h, n, || {
+                format!("{} and RK4 substeps of at most {max_step} s", what())
+            })?;
+        }
+        Ok(StepPlan::Integrate)
+    }
+
+    /// Integrate from `t` to `t + h` as planned by [`Self::plan_step`].
+    pub fn step(&mut self, t: f64, h: f64, plan: StepPlan) -> Result<(), Error> {
+        if let StepPlan::JumpTo(last) = plan
+            && let Some(clock) = self.unit.as_mut().and_then(|u| u.sample_clock())
+        {
+            // Only the last sample of the step matters (Unit::sample_is_memoryless).
+            clock.skip_to(last.saturating_sub(1));
+        }
         let t_end = t + h;
         let mut t_now = t;
+        // A backstop against a unit whose events disagree with its clock: never unbounded.
+        let mut events = 0u64;
         loop {
             let event = self.unit.as_ref().and_then(|u| u.next_event_time());
             let segment_end = match event {
@@ -492,6 +725,13 @@ impl<U: Unit> Instance<U> {
             if let Some(te) = event
                 && t_now >= te - time_eps(te)
             {
+                events += 1;
+                if events > MAX_STEPS_PER_CALL {
+                    return Err(Error::new(format!(
+                        "more than {MAX_STEPS_PER_CALL} samples before t = {t_end}: the unit's \
+                         time events disagree with its sample clock"
+                    )));
+                }
                 let unit = self.unit.as_mut().expect("refreshed");
                 unit.event_update(t_now, &mut self.values, &self.log)?;
                 unit.evaluate(t_now, &mut self.values, &self.log)?;
@@ -507,7 +747,7 @@ impl<U: Unit> Instance<U> {
         }
         self.time = t_end;
         self.stale = false;
-        Ok(())
+        self.check_finite(&self.desc.computed, t_end)
     }
 
     /// Classic RK4 over the declared states, inputs held; ends with outputs evaluated at `t1`.
@@ -517,9 +757,16 @@ impl<U: Unit> Instance<U> {
         if self.desc.states.is_empty() || span <= 0.0 {
             return unit.evaluate(t1, &mut self.values, &self.log);
         }
-        let n = ((span / self.desc.info.max_internal_step) - 1e-9)
-            .ceil()
-            .max(1.0) as usize;
+        let n = substeps(span, self.desc.info.max_internal_step);
+        if n.is_nan() || n > MAX_STEPS_PER_CALL as f64 {
+            // plan_step refuses such a step; never cast an unbounded count.
+            return Err(Error::new(format!(
+                "{} RK4 substeps from t = {t0} to {t1} exceed MAX_STEPS_PER_CALL = \
+                 {MAX_STEPS_PER_CALL}",
+                count_text(n)
+            )));
+        }
+        let n = n as u64;
         let h = span / n as f64;
         let (states, ders) = (&self.desc.states, &self.desc.derivatives);
         for i in 0..n {
@@ -547,21 +794,15 @@ impl<U: Unit> Instance<U> {
                 self.values.set_real(vr, self.x0[j] + h * dx);
             }
             unit.project_states(&mut self.values);
-            if let Some(j) = states
-                .iter()
-                .position(|&vr| !self.values.real(vr).is_finite())
+            // The states after the last substep are checked with everything else at the end
+            // of the step (Self::step), once.
+            if i + 1 < n
+                && let Some(vr) = first_non_finite(&self.values, &self.desc.state_runs)
             {
-                let name = &self
-                    .desc
-                    .variable(VarType::Real, states[j])
-                    .expect("state")
-                    .name;
-                return Err(Error::new(format!(
-                    "state '{name}' became non-finite at t = {}",
-                    ti + h
-                )));
+                return Err(self.non_finite(vr, ti + h));
             }
         }
+        let unit = self.unit.as_mut().expect("refreshed");
         unit.evaluate(t1, &mut self.values, &self.log)
     }
 
@@ -578,6 +819,7 @@ impl<U: Unit> Instance<U> {
         }
     }
 
+    /// Restore a snapshot whose identity header matched this instance.
     pub fn restore(&mut self, s: &Snapshot<U>) {
         self.mode = s.mode;
         self.time = s.time;
@@ -588,29 +830,75 @@ impl<U: Unit> Instance<U> {
     }
 }
 
-impl<U: Unit> Snapshot<U> {
-    pub fn serialize(&self) -> Result<Vec<u8>, Error> {
-        let mut bytes = MAGIC.to_vec();
-        bytes.extend(
-            bincode::serialize(self)
-                .map_err(|e| Error::new(format!("cannot serialize FMU state: {e}")))?,
-        );
-        Ok(bytes)
+/// Refuse a step of `h` that needs `n` internal steps (`what`) if that is more than the bound.
+/// `what` is only formatted for the message: the accepted step allocates nothing.
+fn bound(h: f64, n: f64, what: impl FnOnce() -> String) -> Result<(), Error> {
+    if n <= MAX_STEPS_PER_CALL as f64 {
+        return Ok(());
     }
-
-    pub fn deserialize(bytes: &[u8]) -> Result<Self, Error> {
-        let body = bytes.strip_prefix(MAGIC).ok_or_else(|| {
-            Error::new("serialized FMU state has the wrong header (not from this FMU version)")
-        })?;
-        bincode::deserialize(body)
-            .map_err(|e| Error::new(format!("cannot deserialize FMU state: {e}")))
-    }
+    refuse(h, n, what())
 }
 
-/// Header of serialized states, so a state of another FMU or version is refused clearly.
-const MAGIC: &[u8] = concat!("vtol-fmu-state/", env!("CARGO_PKG_VERSION"), "\n").as_bytes();
+#[cold]
+fn refuse(h: f64, n: f64, what: String) -> Result<(), Error> {
+    Err(Error::new(format!(
+        "communicationStepSize = {} s needs {} internal steps ({what}), more than \
+         MAX_STEPS_PER_CALL = {MAX_STEPS_PER_CALL}; step refused, the FMU is unchanged (take \
+         smaller steps)",
+        num(h),
+        count_text(n)
+    )))
+}
 
-/// Tolerance for comparing event times built as `start + n·T` with communication points.
-fn time_eps(t: f64) -> f64 {
-    1e-12 * t.abs().max(1.0)
+/// The RK4 substeps of a step from `t` to `t_end` cut at the samples of `clock` up to `last`,
+/// as the event loop of [`Instance::step`] takes them (called with at most
+/// [`MAX_STEPS_PER_CALL`] samples, so bounded).
+fn segment_substeps(
+    clock: &crate::SampleClock,
+    last: f64,
+    t: f64,
+    t_end: f64,
+    max_step: f64,
+) -> f64 {
+    let (mut n, mut t_now) = (0.0, t);
+    let mut k = clock.samples() as f64 + 1.0;
+    while k <= last {
+        let te = clock.instant(k);
+        if te < t_end - time_eps(t_end) && te > t_now {
+            n += substeps(te - t_now, max_step);
+            t_now = te;
+        }
+        k += 1.0;
+    }
+    if t_end > t_now {
+        n += substeps(t_end - t_now, max_step);
+    }
+    n
+}
+
+impl<U: Unit> Snapshot<U> {
+    /// A deserialized snapshot must fit this instance's value store and interface, so that
+    /// restoring it cannot index out of bounds or leave the instance in a mode of the other
+    /// interface.
+    pub fn check_fits(&self, desc: &Description, interface: Interface) -> Result<(), Error> {
+        if self.values.shape() != desc.shape {
+            return Err(Error::new(format!(
+                "the FMU state holds {:?} values (Real, Integer, Boolean, String), this FMU {:?}",
+                self.values.shape(),
+                desc.shape
+            )));
+        }
+        let cs_only = matches!(self.mode, Mode::StepComplete | Mode::StepFailed);
+        let me_only = matches!(self.mode, Mode::EventMode | Mode::ContinuousTimeMode);
+        if (interface == Interface::ModelExchange && cs_only)
+            || (interface == Interface::CoSimulation && me_only)
+            || !self.time.is_finite()
+        {
+            return Err(Error::new(format!(
+                "the FMU state's mode {:?} at t = {} is not a state of a {interface:?} instance",
+                self.mode, self.time
+            )));
+        }
+        Ok(())
+    }
 }

@@ -4,19 +4,23 @@
 //! from its parameters, and evaluates its outputs and state derivatives — and calls
 //! [`export_fmi2!`]. This crate supplies everything else: every `fmi2*` function of the
 //! standard for Co-Simulation and Model Exchange, the state machine, GUID check, resource-URI
-//! parsing, logging, FMU state get/set/serialize, rejection of NaN/Inf and out-of-range input,
-//! `catch_unwind` at the boundary, time events for sampled units, the generic fixed-step
-//! integrator of `doStep`, and the modelDescription.xml. Nothing here is global mutable state:
-//! each instance owns its values.
+//! parsing, logging, FMU state get/set/serialize (with the unit's identity), rejection of NaN/Inf
+//! and out-of-range input, the finiteness check of everything a unit computes, `catch_unwind` at
+//! the boundary, time events for sampled units, the generic fixed-step integrator of `doStep`
+//! with its work bound ([`MAX_STEPS_PER_CALL`]), and the modelDescription.xml. Each instance owns
+//! its values; the only process-wide state is the panic hook that keeps caught panics off the
+//! host's stderr ([`api`]).
 
 pub mod api;
 pub mod description;
 pub mod ffi;
+pub mod guard;
 pub mod instance;
 pub mod log;
 pub mod model;
 pub mod package;
 pub mod resources;
+pub mod state;
 pub mod values;
 
 pub use description::{Description, VarType};
@@ -26,7 +30,31 @@ pub use model::{DefaultExperiment, ModelInfo, Vr, boolean, integer, real, string
 pub use values::Values;
 
 use serde::{Serialize, de::DeserializeOwned};
+use std::borrow::Cow;
 use std::path::{Path, PathBuf};
+
+/// The internal steps one `fmi2DoStep` may take: RK4 substeps plus the samples of a sampled
+/// unit (ARCHITECTURE.md §4.9). A step that needs more is refused before any work, so that no
+/// call runs unbounded; a unit whose sample is memoryless ([`Unit::sample_is_memoryless`])
+/// jumps over its samples instead and is not limited by them.
+pub const MAX_STEPS_PER_CALL: u64 = 100_000;
+
+/// The characters [`clip`] keeps of a value echoed in a message.
+pub const CLIP_CHARS: usize = 200;
+
+/// A user-supplied value as it may appear in a message: at most [`CLIP_CHARS`] characters, then
+/// `… (N characters)` with the full length, so that a 1 MB string parameter or path costs a
+/// short line in the log. Every value the layer echoes goes through here.
+pub fn clip(value: &str) -> Cow<'_, str> {
+    match value.char_indices().nth(CLIP_CHARS) {
+        None => Cow::Borrowed(value),
+        Some((cut, _)) => Cow::Owned(format!(
+            "{}… ({} characters)",
+            &value[..cut],
+            value.chars().count()
+        )),
+    }
+}
 
 /// An error a unit reports; the layer logs it through the FMI logger and returns `fmi2Error`.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -49,8 +77,9 @@ pub struct Setup<'a> {
 }
 
 impl Setup<'_> {
-    /// Resolve a file parameter (ARCHITECTURE.md §4.5): a bare name is looked up in `resources/`,
-    /// an absolute path or a `file://` URI is used as given. The file must exist.
+    /// Resolve a file parameter (ARCHITECTURE.md §4.5): a bare name is looked up in `resources/`
+    /// and must stay inside it (after `..` and symlinks), an absolute path or a `file://` URI is
+    /// used as given. The file must exist.
     pub fn resolve_file(&self, parameter: &str, value: &str) -> Result<PathBuf, Error> {
         resources::resolve_file(self.resources, parameter, value)
     }
@@ -77,6 +106,24 @@ pub trait Unit: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
     /// The next sample instant of a sampled unit (strictly after the last event handled).
     fn next_event_time(&self) -> Option<f64> {
         None
+    }
+
+    /// The clock behind [`Unit::next_event_time`] while the unit samples, so that a
+    /// Co-Simulation step can count its samples before it starts (and a memoryless unit can
+    /// jump over them). A unit that announces time events must return it: the layer refuses a
+    /// step across a time event whose clock it cannot see. [`sample_and_hold!`] writes it.
+    fn sample_clock(&mut self) -> Option<&mut SampleClock> {
+        None
+    }
+
+    /// True if the unit's outputs at a sample are a function of its inputs and the sample time
+    /// only (nothing carried from one sample to the next). Inputs are held over a
+    /// Co-Simulation step, so then only the last sample of the step matters, and `doStep`
+    /// jumps straight to it: any finite step costs one sample, with the outputs of stepping
+    /// every sample. The default is "has memory": every sample is taken and counted against
+    /// [`MAX_STEPS_PER_CALL`]. A unit with continuous states never jumps.
+    fn sample_is_memoryless(&self) -> bool {
+        false
     }
 
     /// Handle the time event at `time` (sample and hold). Called in Model Exchange event mode
@@ -113,6 +160,10 @@ macro_rules! sample_and_hold {
 
         fn next_event_time(&self) -> ::std::option::Option<f64> {
             Some(self.clock.next_event_time())
+        }
+
+        fn sample_clock(&mut self) -> ::std::option::Option<&mut $crate::SampleClock> {
+            Some(&mut self.clock)
         }
 
         fn event_update(
@@ -190,4 +241,59 @@ impl SampleClock {
     pub fn samples(&self) -> u64 {
         self.samples
     }
+
+    pub fn start(&self) -> f64 {
+        self.start
+    }
+
+    pub fn period(&self) -> f64 {
+        self.period
+    }
+
+    /// The instant of sample `k`, `start + k·period` (the formula of [`Self::next_event_time`]).
+    pub fn instant(&self, k: f64) -> f64 {
+        self.start + k * self.period
+    }
+
+    /// The index of the last sample a Co-Simulation step to `t_end` takes, as a float (it may
+    /// exceed every integer type), at least [`Self::samples`]. It mirrors the event loop of
+    /// `doStep`: every instant before `t_end − ε(t_end)` is taken at its own time, and the first
+    /// one after that too if it is due at `t_end` within ε (`time_eps`).
+    pub fn last_sample_before(&self, t_end: f64) -> f64 {
+        let taken = self.samples as f64;
+        let bound = t_end - time_eps(t_end);
+        let before = |k: f64| self.instant(k) < bound;
+        let mut k = ((bound - self.start) / self.period).floor();
+        if k.is_nan() || k <= taken {
+            k = taken;
+        }
+        // The division is within an ulp or two of the grid: correct it by at most two steps
+        // each way (a fixed number, so that a degenerate grid cannot loop).
+        for _ in 0..2 {
+            if before(k + 1.0) {
+                k += 1.0;
+            }
+        }
+        for _ in 0..2 {
+            if k > taken && !before(k) {
+                k -= 1.0;
+            }
+        }
+        let next = self.instant(k + 1.0);
+        if next - time_eps(next) <= t_end {
+            k += 1.0;
+        }
+        k
+    }
+
+    /// Count the samples up to `samples` as taken without taking them (the jump of a memoryless
+    /// unit): the next [`Self::advance`] gives sample `samples + 1`. Never goes back.
+    pub fn skip_to(&mut self, samples: u64) {
+        self.samples = self.samples.max(samples);
+    }
+}
+
+/// Tolerance for comparing event times built as `start + n·T` with communication points.
+pub(crate) fn time_eps(t: f64) -> f64 {
+    1e-12 * t.abs().max(1.0)
 }

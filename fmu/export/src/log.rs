@@ -47,9 +47,11 @@ impl Log {
         instance_name: &str,
         logging_on: bool,
     ) -> Self {
+        // The name goes with every message: a huge one is clipped like any echoed value.
+        let name = crate::clip(instance_name).replace('\0', "");
         Log {
             callbacks,
-            instance_name: CString::new(instance_name.replace('\0', "")).unwrap_or_default(),
+            instance_name: CString::new(name).unwrap_or_default(),
             logging_on,
             enabled: [logging_on, true, true, true, logging_on],
         }
@@ -79,7 +81,7 @@ impl Log {
             let i = CATEGORIES
                 .iter()
                 .position(|(n, _)| n == c)
-                .ok_or_else(|| format!("unknown log category '{c}'"))?;
+                .ok_or_else(|| format!("unknown log category '{}'", crate::clip(c)))?;
             self.enabled[i] = on;
         }
         Ok(())

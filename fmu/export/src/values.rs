@@ -43,6 +43,16 @@ impl Values {
         v
     }
 
+    /// Lengths of the four arrays (checked when a deserialized FMU state is restored).
+    pub fn shape(&self) -> [usize; 4] {
+        [
+            self.reals.len(),
+            self.integers.len(),
+            self.booleans.len(),
+            self.strings.len(),
+        ]
+    }
+
     #[inline]
     pub fn real(&self, vr: Vr) -> f64 {
         self.reals[vr as usize]

@@ -3,7 +3,7 @@
 
 use fmu_export::ffi::*;
 use fmu_export::{
-    Error, Exported, Log, ModelInfo, Setup, Unit, Values, Vr, api, export_fmi2, real,
+    Error, Exported, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, api, export_fmi2, real,
 };
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;
@@ -19,10 +19,7 @@ const DER: Vr = 10;
 #[derive(Clone, Serialize, Deserialize)]
 struct Oscillator {
     omega: f64,
-    period: f64,
-    start: f64,
-    samples: u64,
-    sampled_at_start: bool,
+    clock: SampleClock,
 }
 
 impl Unit for Oscillator {
@@ -71,27 +68,26 @@ impl Unit for Oscillator {
     fn new(s: &Setup<'_>) -> Result<Self, Error> {
         Ok(Oscillator {
             omega: s.values.real(OMEGA),
-            period: s.values.real(PERIOD),
-            start: s.start_time,
-            samples: 0,
-            sampled_at_start: false,
+            clock: SampleClock::new(s.start_time, s.values.real(PERIOD)),
         })
     }
     fn evaluate(&mut self, _t: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
         let [x, xd] = v.array::<2>(X);
         v.set_array(DER, &[xd, -self.omega * self.omega * x + v.real(U)]);
         // The first sample is taken at the start time, when the outputs are first computed.
-        if !self.sampled_at_start {
+        if self.clock.take_start_sample() {
             v.set_real(SAMPLED, x);
-            self.sampled_at_start = true;
         }
         Ok(())
     }
     fn next_event_time(&self) -> Option<f64> {
-        Some(self.start + (self.samples + 1) as f64 * self.period)
+        Some(self.clock.next_event_time())
+    }
+    fn sample_clock(&mut self) -> Option<&mut SampleClock> {
+        Some(&mut self.clock)
     }
     fn event_update(&mut self, _t: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        self.samples += 1;
+        self.clock.advance();
         v.set_real(SAMPLED, v.real(X));
         Ok(())
     }
