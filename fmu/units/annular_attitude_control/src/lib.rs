@@ -182,6 +182,14 @@ impl Unit for AttitudeControl {
     }
 
     fmu_export::sample_and_hold!();
+
+    /// Law (48) is a function of the inputs alone (`AttitudeController` keeps only its gains;
+    /// the time enters the warning text only). When it fails the outputs are held, but inputs
+    /// are held over a step, so every sample of a step succeeds alike or fails alike: the last
+    /// sample alone gives the same outputs, and a long step jumps to it.
+    fn sample_is_memoryless(&self) -> bool {
+        true
+    }
 }
 
 fn warn_once(flag: &mut bool, log: &Log, message: &str) {

@@ -339,6 +339,10 @@ impl Unit for WingAero {
         self.enabled.then(|| self.clock.next_event_time())
     }
 
+    fn sample_clock(&mut self) -> Option<&mut SampleClock> {
+        self.enabled.then_some(&mut self.clock)
+    }
+
     /// A noise sample: advance the three processes by one period (exact OU step) and hold.
     fn event_update(&mut self, _time: f64, _v: &mut Values, _log: &Log) -> Result<(), Error> {
         if self.enabled {

@@ -147,6 +147,13 @@ impl Unit for FlatnessUnit {
         Some(self.clock.next_event_time())
     }
 
+    // Not memoryless (Unit::sample_is_memoryless stays false): each sample starts the root of
+    // (22) from α_prev and keeps y_b^prev and z_b^fix (Memory), so the outputs depend on the
+    // samples before; a step is bounded by MAX_STEPS_PER_CALL samples instead.
+    fn sample_clock(&mut self) -> Option<&mut SampleClock> {
+        Some(&mut self.clock)
+    }
+
     fn event_update(&mut self, _time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
         // Sample at the exact grid time start + n·T.
         let t = self.clock.advance();

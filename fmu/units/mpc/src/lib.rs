@@ -173,6 +173,10 @@ impl Unit for MpcUnit {
         Some(self.clock.next_event_time())
     }
 
+    fn sample_clock(&mut self) -> Option<&mut SampleClock> {
+        Some(&mut self.clock)
+    }
+
     fn event_update(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
         let t = self.clock.advance();
         self.sample(t, v, log);

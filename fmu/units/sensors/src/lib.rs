@@ -32,6 +32,8 @@ const WXYZ: &[&str] = &["w", "x", "y", "z"];
 pub struct Sensors {
     sensor: Sensor,
     clock: SampleClock,
+    /// `correlation_time` = 0: the noise of sample k is a pure function of (seed, k).
+    white_noise: bool,
     warned_zero_attitude: bool,
 }
 
@@ -72,11 +74,20 @@ impl Unit for Sensors {
         Ok(Sensors {
             sensor,
             clock: SampleClock::new(setup.start_time, v.real(SAMPLE_PERIOD)),
+            white_noise: params.correlation_time == 0.0,
             warned_zero_attitude: false,
         })
     }
 
     fmu_export::sample_and_hold!();
+
+    /// With white noise a sample is the truth (the inputs) plus the noise of (seed, k), k the
+    /// sample index (`Sensor::measure` keeps η but does not read it when white): memoryless,
+    /// so a long step jumps to its last sample. Gauss–Markov noise carries η from sample to
+    /// sample and is stepped.
+    fn sample_is_memoryless(&self) -> bool {
+        self.white_noise
+    }
 }
 
 impl Sensors {
