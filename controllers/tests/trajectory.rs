@@ -600,11 +600,82 @@ fn parse_err(text: &str) -> (TrajectoryError, String) {
     (e, s)
 }
 
+/// A file that is not a trajectory is refused at its line and column, and the error quotes
+/// none of it (serde_json's own data messages would: `invalid type: string "…"`,
+/// `unknown field `…``).
+#[test]
+fn hostile_files_are_refused_without_quoting_them() {
+    let passwd =
+        "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n";
+    let binary: String = (0u8..=255).map(char::from).chain(['\0'; 64]).collect();
+    let huge_line = "SECRET".repeat(4 << 20);
+    // serde reads a struct from a sequence too: the string is taken as the format.
+    let huge_string = format!("[\"{huge_line}\"]");
+    let wrong_type = GOOD.replace("\"duration\": 2.0", "\"duration\": \"SECRET\"");
+    let wrong_key = GOOD.replace("\"description\"", "\"SECRET\"");
+    let wrong_format = GOOD.replace("vtol-fmu/flat-output-trajectory", "SECRET");
+    let wrong_version = GOOD.replace("\"version\": 1", "\"version\": \"SECRET\"");
+    let deep = format!("{}SECRET", "[".repeat(100_000));
+    for (what, text, at, expected) in [
+        ("passwd", passwd, (1, 1), "value"),
+        ("binary", binary.as_str(), (1, 1), "value"),
+        ("huge line", huge_line.as_str(), (1, 1), "value"),
+        (
+            "huge string",
+            huge_string.as_str(),
+            (1, 4 + huge_line.len()),
+            "\"vtol-fmu/",
+        ),
+        ("wrong type", wrong_type.as_str(), (8, 25), "f64"),
+        (
+            "wrong key",
+            wrong_key.as_str(),
+            (4, 10),
+            "one of `format`, `version`",
+        ),
+        (
+            "wrong format",
+            wrong_format.as_str(),
+            (2, 20),
+            "\"vtol-fmu/flat-output-trajectory\"",
+        ),
+        ("wrong version", wrong_version.as_str(), (3, 21), "u32"),
+        ("deep nesting", deep.as_str(), (1, 1), "a string"),
+    ] {
+        let e = Trajectory::from_json(text).unwrap_err();
+        let message = e.to_string();
+        let TrajectoryError::Json {
+            line,
+            column,
+            expected: found,
+        } = &e
+        else {
+            panic!("{what}: {message}");
+        };
+        assert_eq!((*line, *column), at, "{what}: {message}");
+        assert!(found.starts_with(expected), "{what}: {message}");
+        assert!(message.len() < 200, "{what}: {} characters", message.len());
+        for secret in ["SECRET", "root", "bash", "\0", "\u{1}"] {
+            assert!(
+                !message.contains(secret),
+                "{what}: {message:?} quotes {secret:?}"
+            );
+        }
+    }
+}
+
 #[test]
 fn parse_errors_name_what_is_wrong() {
     let (e, s) = parse_err("{ \"format\": ");
     assert!(
-        matches!(e, TrajectoryError::Json(_)) && s.contains("line 1"),
+        matches!(
+            e,
+            TrajectoryError::Json {
+                line: 1,
+                column: 12,
+                ..
+            }
+        ),
         "{s}"
     );
 
@@ -614,11 +685,8 @@ fn parse_errors_name_what_is_wrong() {
         "[1,0,0],[0,0,0],[0,0,0],[0,0,0]]},\n",
         "[1e999,0,0],[0,0,0],[0,0,0],[0,0,0]]},\n",
     ));
-    assert!(matches!(e, TrajectoryError::Json(_)), "{s}");
-    assert!(
-        s.contains("number out of range") && s.contains("line 8"),
-        "{s}"
-    );
+    assert!(matches!(e, TrajectoryError::Json { line: 8, .. }), "{s}");
+    assert!(s.ends_with("expected a finite number"), "{s}");
 
     // A position jump at knot 1.
     let (e, s) = parse_err(&GOOD.replace("[[2,0,-50]", "[[2.5,0,-50]"));
@@ -673,16 +741,19 @@ fn parse_errors_name_what_is_wrong() {
         "{s}"
     );
 
+    // A wrong format is reported where it is, without quoting it.
     let (e, s) = parse_err(&GOOD.replace("flat-output-trajectory", "something-else"));
     assert!(
-        matches!(e, TrajectoryError::Format { .. }) && s.contains("something-else"),
+        matches!(e, TrajectoryError::Json { line: 2, .. })
+            && s.contains("vtol-fmu/flat-output-trajectory")
+            && !s.contains("something-else"),
         "{s}"
     );
     let (e, s) = parse_err(&GOOD.replace("\"version\": 1", "\"version\": 2"));
     assert!(matches!(e, TrajectoryError::Version { found: 2 }), "{s}");
     let (e, s) = parse_err(&GOOD.replace("\"pieces\"", "\"piece\""));
     assert!(
-        matches!(e, TrajectoryError::Json(_)) && s.contains("piece"),
+        matches!(e, TrajectoryError::Json { line: 7, .. }) && s.contains("`pieces`"),
         "{s}"
     );
     let (e, _) = parse_err(&GOOD.replace(

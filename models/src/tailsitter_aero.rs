@@ -24,9 +24,14 @@ pub const HONGHU_TABLE_CSV: &str = include_str!("../data/honghu_aero.csv");
 /// Errors of the aerodynamic model: a table that does not parse or a parameter out of range.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum AeroError {
-    /// A coefficient CSV problem, with the 1-based line it is on.
-    #[error("aero coefficient table, line {line}: {message}")]
-    Csv { line: usize, message: String },
+    /// A coefficient CSV problem at a 1-based line and column: what was expected there. The
+    /// message never quotes the file (only numbers that parsed).
+    #[error("aero coefficient table, line {line}, column {column}: expected {expected}")]
+    Csv {
+        line: usize,
+        column: usize,
+        expected: String,
+    },
     /// A coefficient grid problem (grid built without CSV, e.g. deserialized).
     #[error("aero coefficient table: {0}")]
     Grid(String),

@@ -516,8 +516,18 @@ fn line_of(prefix: &str) -> usize {
 }
 
 fn csv_error(text: &str) -> (usize, String) {
+    let (line, _, expected) = csv_error_at(text);
+    (line, expected)
+}
+
+/// Line, column and what was expected of a CSV error.
+fn csv_error_at(text: &str) -> (usize, usize, String) {
     match AeroTable::from_csv(text) {
-        Err(AeroError::Csv { line, message }) => (line, message),
+        Err(AeroError::Csv {
+            line,
+            column,
+            expected,
+        }) => (line, column, expected),
         other => panic!("expected a CSV error, got {other:?}"),
     }
 }
@@ -537,7 +547,10 @@ fn csv_errors_name_the_line() {
     assert_eq!(line, header);
     assert!(msg.contains("missing column(s) Cn"), "{msg}");
     let err = AeroTable::from_csv(&text).unwrap_err().to_string();
-    assert!(err.contains(&format!("line {header}")), "{err}");
+    assert!(
+        err.contains(&format!("line {header}, column 34: expected")),
+        "{err}"
+    );
     // A data row with a field missing.
     let row = line_of("13,5,");
     let (line, msg) = csv_error(&edited(|n, l| {
@@ -553,10 +566,10 @@ fn csv_errors_name_the_line() {
     let (line, msg) = csv_error(&edited(|n, l| (n != row).then(|| l.into())));
     assert_eq!(line, row);
     assert!(
-        msg.contains("beta_deg 10") && msg.contains("expected 5"),
+        msg.contains("beta_deg 5 at alpha_deg 13") && msg.contains("value 9"),
         "{msg}"
     );
-    assert!(msg.contains("not rectangular"), "{msg}");
+    assert!(msg.contains("rectangular grid"), "{msg}");
     // NaN and garbage.
     let set_field = |l: &str, k: usize, v: &str| {
         let mut f: Vec<&str> = l.split(',').collect();
@@ -571,7 +584,7 @@ fn csv_errors_name_the_line() {
         })
     }));
     assert_eq!(line, row);
-    assert!(msg.contains("CL") && msg.contains("not finite"), "{msg}");
+    assert_eq!(msg, "a finite number in column CL");
     let (line, msg) = csv_error(&edited(|n, l| {
         Some(if n == row {
             set_field(l, 3, "0.2x")
@@ -580,7 +593,7 @@ fn csv_errors_name_the_line() {
         })
     }));
     assert_eq!(line, row);
-    assert!(msg.contains("CD") && msg.contains("not a number"), "{msg}");
+    assert_eq!(msg, "a number in column CD");
     let (line, msg) = csv_error(&edited(|n, l| {
         Some(if n == row {
             format!("{},nan", l.rsplit_once(',').unwrap().0)
@@ -589,7 +602,7 @@ fn csv_errors_name_the_line() {
         })
     }));
     assert_eq!(line, row);
-    assert!(msg.contains("Cn") && msg.contains("not finite"), "{msg}");
+    assert_eq!(msg, "a finite number in column Cn");
     // Not covering ±180°: drop the −180° block.
     let (line, msg) = csv_error(&edited(|_, l| (!l.starts_with("-180,")).then(|| l.into())));
     assert_eq!(line, header + 1);
@@ -597,7 +610,7 @@ fn csv_errors_name_the_line() {
     // Drop the +180° block.
     let (line, msg) = csv_error(&edited(|_, l| (!l.starts_with("180,")).then(|| l.into())));
     assert_eq!(line, line_of("178,-90,"));
-    assert!(msg.contains("must run from -180 to 180"), "{msg}");
+    assert!(msg.contains("to run from -180 to 180"), "{msg}");
     // Unsorted α: swap two blocks' α labels.
     let (line, msg) = csv_error(&edited(|_, l| {
         Some(if let Some(rest) = l.strip_prefix("13,") {
@@ -607,7 +620,10 @@ fn csv_errors_name_the_line() {
         })
     }));
     assert_eq!(line, line_of("13,-90,"));
-    assert!(msg.contains("sorted"), "{msg}");
+    assert!(
+        msg.contains("alpha_deg greater than") && msg.contains("sorted"),
+        "{msg}"
+    );
     // The wrap rows disagree.
     let last = line_of("180,0,");
     let (line, msg) = csv_error(&edited(|n, l| {
@@ -622,6 +638,68 @@ fn csv_errors_name_the_line() {
     // No header at all.
     let (_, msg) = csv_error("# nothing\n1,2,3,4,5,6,7,8\n");
     assert!(msg.contains("header"), "{msg}");
+}
+
+/// A file that is not a coefficient table is refused at its first wrong line and column, and
+/// the error quotes none of it: it may be any file the user pointed at by mistake.
+#[test]
+fn hostile_files_are_refused_without_quoting_them() {
+    let passwd =
+        "root:x:0:0:root:/root:/bin/bash\ndaemon:x:1:1:daemon:/usr/sbin:/usr/sbin/nologin\n";
+    let binary: String = (0u8..=255).map(char::from).chain(['\0'; 64]).collect();
+    let huge_line = "SECRET".repeat(4 << 20);
+    let huge_commas = format!("SECRET{}", ",".repeat(32 << 20));
+    let environ = "HOME=/root\0PATH=/usr/bin\0TOKEN=SECRET\0";
+    for (what, text, secrets) in [
+        ("passwd", passwd, &["root", "x:0:0", "bash", "daemon"][..]),
+        ("binary", binary.as_str(), &["\0", "\u{1}", "\u{ff}"][..]),
+        ("huge line", huge_line.as_str(), &["SECRET"][..]),
+        (
+            "huge line of commas",
+            huge_commas.as_str(),
+            &["SECRET", ",,"][..],
+        ),
+        ("environ", environ, &["HOME", "TOKEN", "SECRET", "/usr"][..]),
+    ] {
+        let (line, column, expected) = csv_error_at(text);
+        assert_eq!((line, column), (1, 1), "{what}");
+        let message = AeroTable::from_csv(text).unwrap_err().to_string();
+        assert!(message.len() < 200, "{what}: {} characters", message.len());
+        assert!(
+            expected.starts_with("the header line `alpha_deg,"),
+            "{what}: {expected}"
+        );
+        for secret in secrets {
+            assert!(
+                !message.contains(secret),
+                "{what}: {message:?} quotes {secret:?}"
+            );
+        }
+    }
+    // A table whose header is right but whose data is not: the column is found, the text not
+    // quoted.
+    let header = "alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn";
+    let (line, column, expected) = csv_error_at(&format!("{header}\n0, 0,SECRET,0,0,0,0,0\n"));
+    assert_eq!(
+        (line, column, expected.as_str()),
+        (2, 6, "a number in column CL")
+    );
+    let (line, column, expected) = csv_error_at(&format!(
+        "# comment\n\n{header},SECRET\n-180,0,0,0,0,0,0,0\n"
+    ));
+    assert_eq!((line, column), (3, 38));
+    assert!(!expected.contains("SECRET"), "{expected}");
+    let (line, column, expected) = csv_error_at(&format!("{header}\n0,0,0,0,0,0,0,0,SECRET\n"));
+    assert_eq!((line, column), (2, 17));
+    assert!(expected.ends_with("found more than 8"), "{expected}");
+    let (line, column, expected) = csv_error_at(&format!("{header}\n0,0,0\n"));
+    assert_eq!((line, column), (2, 6));
+    assert!(expected.ends_with("found 3"), "{expected}");
+    // A header and nothing else: the rows are expected after the last line.
+    assert_eq!(
+        csv_error_at(&format!("{header}\n")),
+        (2, 1, "data rows after the header".to_string())
+    );
 }
 
 #[test]

@@ -105,16 +105,18 @@ const AXIS_NAMES: [&str; 3] = ["x (north)", "y (east)", "z (down)"];
 /// (piece, knot, derivative, axis, waypoint) so that a file can be fixed from it.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum TrajectoryError {
-    /// The text is not valid JSON or does not have the structure of a trajectory file (the
-    /// message carries serde_json's line and column; non-finite numbers such as `1e999` land
-    /// here as "number out of range").
-    #[error("trajectory file does not parse: {0}")]
-    Json(String),
-    /// `"format"` is not [`FORMAT`].
-    #[error("trajectory file has format {found:?}; expected {FORMAT:?}")]
-    Format {
-        /// The format string found.
-        found: String,
+    /// The text is not valid JSON, not of [`FORMAT`], or does not have the structure of a
+    /// trajectory file: the 1-based line and column and what was expected there (a
+    /// non-finite number such as `1e999` is "a finite number"). It never quotes the text: a
+    /// file that is not a trajectory may be anything the user pointed at by mistake.
+    #[error("trajectory file, line {line}, column {column}: expected {expected}")]
+    Json {
+        /// Line of the error, 1-based.
+        line: usize,
+        /// Column of the error, 1-based.
+        column: usize,
+        /// What was expected there.
+        expected: String,
     },
     /// `"version"` is not [`FORMAT_VERSION`].
     #[error("trajectory file has version {found}; this build reads version {FORMAT_VERSION}")]
@@ -460,6 +462,8 @@ pub struct Trajectory {
 #[derive(Clone, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct TrajectoryFile {
+    /// Checked while parsing, so that a wrong format is reported at its position.
+    #[serde(deserialize_with = "format_tag")]
     format: String,
     version: u32,
     #[serde(default)]
@@ -471,12 +475,55 @@ struct TrajectoryFile {
     pieces: Vec<Piece>,
 }
 
+/// The `"format"` field: exactly [`FORMAT`]; the error does not quote what was found.
+fn format_tag<'de, D: serde::Deserializer<'de>>(d: D) -> Result<String, D::Error> {
+    let found = String::deserialize(d)?;
+    if found == FORMAT {
+        Ok(found)
+    } else {
+        Err(serde::de::Error::custom(format_args!(
+            "expected {FORMAT:?} as the \"format\""
+        )))
+    }
+}
+
+/// A serde_json error as [`TrajectoryError::Json`], with a message that quotes nothing from the
+/// text. serde_json's syntax messages are fixed phrases; its data messages quote the offending
+/// value or key (`invalid type: string "…", expected f64`, `unknown field `…``), so only
+/// their schema part (after the last ", expected ") is kept.
+fn json_error(e: &serde_json::Error) -> TrajectoryError {
+    let text = e.to_string();
+    let message = text
+        .rsplit_once(" at line ")
+        .map_or(text.as_str(), |(m, _)| m);
+    let expected = match e.classify() {
+        serde_json::error::Category::Data => {
+            if let Some((_, schema)) = message.rsplit_once(", expected ") {
+                schema.to_string()
+            } else if let Some(field) = message.strip_prefix("missing field ") {
+                format!("the field {field}")
+            } else if let Some(ours) = message.strip_prefix("expected ") {
+                ours.to_string()
+            } else {
+                format!("a trajectory file of format {FORMAT:?}")
+            }
+        }
+        _ if message == "number out of range" => "a finite number".to_string(),
+        _ => match message.strip_prefix("expected ") {
+            Some(what) => what.to_string(),
+            None => format!("JSON text ({message})"),
+        },
+    };
+    TrajectoryError::Json {
+        line: e.line().max(1),
+        column: e.column().max(1),
+        expected,
+    }
+}
+
 impl TryFrom<TrajectoryFile> for Trajectory {
     type Error = TrajectoryError;
     fn try_from(f: TrajectoryFile) -> Result<Self, TrajectoryError> {
-        if f.format != FORMAT {
-            return Err(TrajectoryError::Format { found: f.format });
-        }
         if f.version != FORMAT_VERSION {
             return Err(TrajectoryError::Version { found: f.version });
         }
@@ -606,8 +653,7 @@ impl Trajectory {
     /// Reads the JSON file format (module docs) and validates it; see [`TrajectoryError`] for
     /// what the errors name.
     pub fn from_json(text: &str) -> Result<Self, TrajectoryError> {
-        let file: TrajectoryFile =
-            serde_json::from_str(text).map_err(|e| TrajectoryError::Json(e.to_string()))?;
+        let file: TrajectoryFile = serde_json::from_str(text).map_err(|e| json_error(&e))?;
         Self::try_from(file)
     }
 

@@ -6,13 +6,61 @@
 
 use fmu_export::{Error, ModelInfo, Setup, Values, Vr, real, string};
 use nalgebra::{Matrix3, Vector3};
-use vtol_controllers::trajectory::Trajectory;
+use vtol_controllers::trajectory::{Trajectory, TrajectoryError};
 use vtol_models::honghu;
 use vtol_models::propulsion::PropulsionParams;
 use vtol_models::rigid_body::RigidBodyParams;
-use vtol_models::tailsitter_aero::{AeroParams, AeroTable, TailsitterAero};
+use vtol_models::tailsitter_aero::{AeroError, AeroParams, AeroTable, TailsitterAero};
 
 const NED: &[&str] = &["north", "east", "down"];
+
+/// Largest file a unit reads (a coefficient table, a trajectory), bytes. The shipped ones are
+/// ≤ 200 kB and a 1° × 1° table over the whole envelope ~6 MB; the bound keeps a wrong path
+/// (`/dev/zero`, a disk image) from exhausting memory or never ending.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// `<parameter>: <file>:<line>:<column>: expected <what>`, the form of every error in the
+/// contents of a file (which is never quoted).
+fn file_error(
+    parameter: &str,
+    path: &std::path::Path,
+    line: usize,
+    column: usize,
+    expected: &str,
+) -> Error {
+    Error::new(format!(
+        "{parameter}: {}:{line}:{column}: expected {expected}",
+        path.display()
+    ))
+}
+
+/// The text of the file `parameter` names: at most [`MAX_FILE_BYTES`], UTF-8 (a binary file
+/// is reported at the line and column of its first invalid byte, without its content).
+pub fn read_text(parameter: &str, path: &std::path::Path) -> Result<String, Error> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| Error::new(format!("{parameter} '{}': {e}", path.display()));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(Error::new(format!(
+            "{parameter} '{}': expected a file of at most {} MiB",
+            path.display(),
+            MAX_FILE_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        // Valid UTF-8 up to here, so the column counts characters.
+        let text = std::str::from_utf8(valid).unwrap_or_default();
+        let line = text.matches('\n').count() + 1;
+        let column = text.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        file_error(parameter, path, line, column, "UTF-8 text")
+    })
+}
 
 /// Mass properties and gravity of Lu et al. eq. (1): `mass`, `inertia[3]`,
 /// `inertia_products[3]`, `gravity[3]` at `base`, `base+1`, `base+4`, `base+7`.
@@ -76,10 +124,15 @@ pub mod aero {
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
         let path = setup.resolve_file("coefficient_table", v.string(base + 10))?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
-        let table = AeroTable::from_csv(&text)
-            .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
+        let text = read_text("coefficient_table", &path)?;
+        let table = AeroTable::from_csv(&text).map_err(|e| match e {
+            AeroError::Csv {
+                line,
+                column,
+                expected,
+            } => file_error("coefficient_table", &path, line, column, &expected),
+            other => Error::new(format!("coefficient_table '{}': {other}", path.display())),
+        })?;
         let (lift, drag) = (v.real(base + 7), v.real(base + 8));
         let table = if (lift, drag) == (1.0, 1.0) {
             table
@@ -186,10 +239,15 @@ pub mod trajectory {
     /// Read and parse the file; errors name the file and what is wrong in it.
     pub fn load(setup: &Setup<'_>, vr: Vr) -> Result<Trajectory, Error> {
         let path = setup.resolve_file("trajectory_file", setup.values.string(vr))?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Error::new(format!("trajectory_file '{}': {e}", path.display())))?;
-        Trajectory::from_json(&text)
-            .map_err(|e| Error::new(format!("trajectory_file '{}': {e}", path.display())))
+        let text = read_text("trajectory_file", &path)?;
+        Trajectory::from_json(&text).map_err(|e| match e {
+            TrajectoryError::Json {
+                line,
+                column,
+                expected,
+            } => file_error("trajectory_file", &path, line, column, &expected),
+            other => Error::new(format!("trajectory_file '{}': {other}", path.display())),
+        })
     }
 }
 

@@ -111,15 +111,18 @@ pub struct AeroTable {
     parity: [Parity; 6],
 }
 
-/// A grid problem, located by its row index `i·n_β + j` where it has one.
+/// A grid problem: what was expected, located by its row index `i·n_β + j` and field (0 α,
+/// 1 β, 2.. the coefficients) where it has one.
 struct GridError {
     row: Option<usize>,
+    field: usize,
     message: String,
 }
 
-fn grid_error(row: Option<usize>, message: impl Into<String>) -> GridError {
+fn grid_error(row: Option<usize>, field: usize, message: impl Into<String>) -> GridError {
     GridError {
         row,
+        field,
         message: message.into(),
     }
 }
@@ -156,275 +159,41 @@ impl AeroTable {
         Self::build(data).map_err(|e| match e.row {
             Some(r) if r < coefficients_len && r / nb < alpha.len() && r % nb < beta.len() => {
                 AeroError::Grid(format!(
-                    "row {r} (alpha_deg {}, beta_deg {}): {}",
+                    "row {r} (alpha_deg {}, beta_deg {}): expected {}",
                     alpha[r / nb],
                     beta[r % nb],
                     e.message
                 ))
             }
-            _ => AeroError::Grid(e.message),
+            _ => AeroError::Grid(format!("expected {}", e.message)),
         })
     }
 
     /// Parses a coefficient CSV: `#` comment lines and blank lines anywhere, then the header
     /// `alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn`, then one row per grid point sorted by α, then
     /// by β, on a rectangular grid with α from −180 to 180 (the two end rows equal: the table
-    /// wraps). Errors name the line and what is wrong.
+    /// wraps).
+    ///
+    /// An error is an [`AeroError::Csv`]: the 1-based line and column and what was expected
+    /// there. It never quotes the text: a file that is not a table (a wrong path, a secret)
+    /// must not reach the log. Only numbers that parsed are named.
     pub fn from_csv(text: &str) -> Result<Self, AeroError> {
-        let csv_err = |line: usize, message: String| AeroError::Csv { line, message };
-        let mut header_seen = false;
-        let mut rows: Vec<(usize, [f64; 8])> = Vec::new();
-        let mut last_line = 0;
-        for (k, raw) in text.lines().enumerate() {
-            let line_no = k + 1;
-            last_line = line_no;
-            let line = raw.trim();
-            if line.is_empty() || line.starts_with('#') {
-                continue;
-            }
-            let fields: Vec<&str> = line.split(',').map(str::trim).collect();
-            if !header_seen {
-                if fields != CSV_HEADER {
-                    let missing: Vec<&str> = CSV_HEADER
-                        .iter()
-                        .filter(|c| !fields.contains(c))
-                        .copied()
-                        .collect();
-                    let detail = if missing.is_empty() {
-                        "columns out of order or extra columns".to_string()
-                    } else {
-                        format!("missing column(s) {}", missing.join(", "))
-                    };
-                    return Err(csv_err(
-                        line_no,
-                        format!(
-                            "header must be `{}`, found `{line}` ({detail})",
-                            CSV_HEADER.join(",")
-                        ),
-                    ));
-                }
-                header_seen = true;
-                continue;
-            }
-            if fields.len() != CSV_HEADER.len() {
-                return Err(csv_err(
-                    line_no,
-                    format!(
-                        "expected {} comma-separated values ({}), found {}",
-                        CSV_HEADER.len(),
-                        CSV_HEADER.join(","),
-                        fields.len()
-                    ),
-                ));
-            }
-            let mut values = [0.0; 8];
-            for (c, field) in fields.iter().enumerate() {
-                let v: f64 = field.parse().map_err(|_| {
-                    csv_err(
-                        line_no,
-                        format!("column {}: `{field}` is not a number", CSV_HEADER[c]),
-                    )
-                })?;
-                if !v.is_finite() {
-                    return Err(csv_err(
-                        line_no,
-                        format!("column {}: value {field} is not finite", CSV_HEADER[c]),
-                    ));
-                }
-                values[c] = v;
-            }
-            rows.push((line_no, values));
-        }
-        if !header_seen {
-            return Err(csv_err(
-                last_line.max(1),
-                format!("no header line `{}` found", CSV_HEADER.join(",")),
-            ));
-        }
-        if rows.is_empty() {
-            return Err(csv_err(last_line, "no data rows after the header".into()));
-        }
-
-        // The β grid is the first α block; every later block must repeat it.
-        let first_alpha = rows[0].1[0];
-        let mut beta_deg: Vec<f64> = Vec::new();
-        for (line, v) in rows.iter().take_while(|(_, v)| v[0] == first_alpha) {
-            if let Some(&prev) = beta_deg.last()
-                && v[1] <= prev
-            {
-                return Err(csv_err(
-                    *line,
-                    format!(
-                        "beta_deg {} after {prev} at alpha_deg {first_alpha}: rows must be sorted \
-                         by alpha_deg, then by beta_deg (strictly increasing)",
-                        v[1]
-                    ),
-                ));
-            }
-            beta_deg.push(v[1]);
-        }
-        let nb = beta_deg.len();
-        let mut alpha_deg: Vec<f64> = Vec::new();
-        let mut coefficients: Vec<[f64; 6]> = Vec::with_capacity(rows.len());
-        for (k, (line, v)) in rows.iter().enumerate() {
-            let j = k % nb;
-            if j == 0 {
-                if let Some(&prev) = alpha_deg.last()
-                    && v[0] <= prev
-                {
-                    return Err(csv_err(
-                        *line,
-                        format!(
-                            "alpha_deg {} after {prev}: rows must be sorted by alpha_deg \
-                             (strictly increasing), then by beta_deg",
-                            v[0]
-                        ),
-                    ));
-                }
-                alpha_deg.push(v[0]);
-            } else if v[0] != *alpha_deg.last().unwrap() {
-                return Err(csv_err(
-                    *line,
-                    format!(
-                        "alpha_deg {} starts before the block of alpha_deg {} is complete \
-                         ({j} of {nb} beta_deg values): the grid is not rectangular",
-                        v[0],
-                        alpha_deg.last().unwrap()
-                    ),
-                ));
-            }
-            if v[1] != beta_deg[j] {
-                return Err(csv_err(
-                    *line,
-                    format!(
-                        "beta_deg {} at alpha_deg {}, expected {} (value {} of the β grid \
-                         {:?} set by the first block): the grid is not rectangular",
-                        v[1],
-                        v[0],
-                        beta_deg[j],
-                        j + 1,
-                        beta_deg
-                    ),
-                ));
-            }
-            coefficients.push([v[2], v[3], v[4], v[5], v[6], v[7]]);
-        }
-        if !rows.len().is_multiple_of(nb) {
-            let (line, v) = rows.last().unwrap();
-            return Err(csv_err(
-                *line,
-                format!(
-                    "the block of alpha_deg {} ends after {} of {nb} beta_deg values: \
-                     the grid is not rectangular",
-                    v[0],
-                    rows.len() % nb
-                ),
-            ));
-        }
-        let data = AeroTableData {
-            alpha_deg,
-            beta_deg,
-            coefficients,
-        };
-        Self::build(data).map_err(|e| {
-            let line = e.row.map_or(last_line, |r| rows[r].0);
-            csv_err(line, e.message)
+        let (rows, last_line) = parse_rows(text)?;
+        let data = grid_from_rows(&rows)?;
+        Self::build(data).map_err(|e| match e.row {
+            Some(r) => csv_err(rows[r].line, rows[r].column[e.field], e.message),
+            None => csv_err(last_line, 1, e.message),
         })
     }
 
+    /// Checks the grid (see [`check_grid`]) and builds the spline. The two wrap rows (±180°)
+    /// are made exactly equal.
     fn build(mut data: AeroTableData) -> Result<Self, GridError> {
+        check_grid(&data)?;
         let na = data.alpha_deg.len();
         let nb = data.beta_deg.len();
-        if na == 0 || nb == 0 {
-            return Err(grid_error(None, "empty grid"));
-        }
-        if data.coefficients.len() != na * nb {
-            return Err(grid_error(
-                None,
-                format!(
-                    "{} coefficient rows for a grid of {na} α × {nb} β values",
-                    data.coefficients.len()
-                ),
-            ));
-        }
-        for (i, a) in data.alpha_deg.iter().enumerate() {
-            if !a.is_finite() {
-                return Err(grid_error(
-                    Some(i * nb),
-                    format!("alpha_deg {a} is not finite"),
-                ));
-            }
-            if i > 0 && *a <= data.alpha_deg[i - 1] {
-                return Err(grid_error(
-                    Some(i * nb),
-                    format!(
-                        "alpha_deg {a} is not greater than {}: unsorted",
-                        data.alpha_deg[i - 1]
-                    ),
-                ));
-            }
-        }
-        for (j, b) in data.beta_deg.iter().enumerate() {
-            if !b.is_finite() || !(-90.0..=90.0).contains(b) {
-                return Err(grid_error(
-                    Some(j),
-                    format!("beta_deg {b} is outside [-90, 90]"),
-                ));
-            }
-            if j > 0 && *b <= data.beta_deg[j - 1] {
-                return Err(grid_error(
-                    Some(j),
-                    format!(
-                        "beta_deg {b} is not greater than {}: unsorted",
-                        data.beta_deg[j - 1]
-                    ),
-                ));
-            }
-        }
-        for (r, c) in data.coefficients.iter().enumerate() {
-            if let Some(k) = c.iter().position(|v| !v.is_finite()) {
-                return Err(grid_error(
-                    Some(r),
-                    format!("{} = {} is not finite", COEFFICIENT_NAMES[k], c[k]),
-                ));
-            }
-        }
-        let (a_first, a_last) = (data.alpha_deg[0], data.alpha_deg[na - 1]);
-        if (a_first + 180.0).abs() > WRAP_TOLERANCE || (a_last - 180.0).abs() > WRAP_TOLERANCE {
-            let row = if (a_first + 180.0).abs() > WRAP_TOLERANCE {
-                0
-            } else {
-                (na - 1) * nb
-            };
-            return Err(grid_error(
-                Some(row),
-                format!(
-                    "alpha_deg covers [{a_first}, {a_last}]; it must run from -180 to 180 \
-                     (the full envelope, wrapping at ±180°)"
-                ),
-            ));
-        }
-        if na < 4 {
-            return Err(grid_error(
-                None,
-                format!("{na} alpha_deg values; at least 4 are needed"),
-            ));
-        }
         for j in 0..nb {
-            let (lo, hi) = (data.coefficients[j], data.coefficients[(na - 1) * nb + j]);
-            for k in 0..6 {
-                if (lo[k] - hi[k]).abs() > WRAP_TOLERANCE * lo[k].abs().max(1.0) {
-                    return Err(grid_error(
-                        Some((na - 1) * nb + j),
-                        format!(
-                            "{} = {} at alpha_deg 180 differs from {} at alpha_deg -180; the \
-                             table wraps, so the two rows must be equal",
-                            COEFFICIENT_NAMES[k], hi[k], lo[k]
-                        ),
-                    ));
-                }
-            }
-            data.coefficients[(na - 1) * nb + j] = lo;
+            data.coefficients[(na - 1) * nb + j] = data.coefficients[j];
         }
 
         let mut alpha: Vec<f64> = data.alpha_deg.iter().map(|a| a.to_radians()).collect();
@@ -657,6 +426,323 @@ impl AeroTable {
             dcy,
         )
     }
+}
+
+/// What a grid must be: non-empty and rectangular; α strictly increasing from −180 to 180 with
+/// at least 4 values; β strictly increasing within [−90, 90]; every coefficient finite; the
+/// two wrap rows (±180°) equal within [`WRAP_TOLERANCE`].
+fn check_grid(data: &AeroTableData) -> Result<(), GridError> {
+    let na = data.alpha_deg.len();
+    let nb = data.beta_deg.len();
+    if na == 0 || nb == 0 {
+        return Err(grid_error(None, 0, "a non-empty grid"));
+    }
+    if data.coefficients.len() != na * nb {
+        return Err(grid_error(
+            None,
+            0,
+            format!(
+                "{} coefficient rows for a grid of {na} α × {nb} β values, found {}",
+                na * nb,
+                data.coefficients.len()
+            ),
+        ));
+    }
+    for (i, a) in data.alpha_deg.iter().enumerate() {
+        if !a.is_finite() {
+            return Err(grid_error(Some(i * nb), 0, "a finite alpha_deg"));
+        }
+        if i > 0 && *a <= data.alpha_deg[i - 1] {
+            return Err(grid_error(
+                Some(i * nb),
+                0,
+                format!(
+                    "alpha_deg greater than {} (sorted, strictly increasing)",
+                    data.alpha_deg[i - 1]
+                ),
+            ));
+        }
+    }
+    for (j, b) in data.beta_deg.iter().enumerate() {
+        if !b.is_finite() || !(-90.0..=90.0).contains(b) {
+            return Err(grid_error(Some(j), 1, "beta_deg within [-90, 90]"));
+        }
+        if j > 0 && *b <= data.beta_deg[j - 1] {
+            return Err(grid_error(
+                Some(j),
+                1,
+                format!(
+                    "beta_deg greater than {} (sorted, strictly increasing)",
+                    data.beta_deg[j - 1]
+                ),
+            ));
+        }
+    }
+    for (r, c) in data.coefficients.iter().enumerate() {
+        if let Some(k) = c.iter().position(|v| !v.is_finite()) {
+            let name = COEFFICIENT_NAMES[k];
+            return Err(grid_error(Some(r), 2 + k, format!("a finite {name}")));
+        }
+    }
+    let (a_first, a_last) = (data.alpha_deg[0], data.alpha_deg[na - 1]);
+    let first_off = (a_first + 180.0).abs() > WRAP_TOLERANCE;
+    if first_off || (a_last - 180.0).abs() > WRAP_TOLERANCE {
+        return Err(grid_error(
+            Some(if first_off { 0 } else { (na - 1) * nb }),
+            0,
+            format!(
+                "alpha_deg to run from -180 to 180 (the full envelope, wrapping at ±180°); it \
+                 covers [{a_first}, {a_last}]"
+            ),
+        ));
+    }
+    if na < 4 {
+        return Err(grid_error(
+            None,
+            0,
+            format!("at least 4 alpha_deg values, found {na}"),
+        ));
+    }
+    for j in 0..nb {
+        let (lo, hi) = (data.coefficients[j], data.coefficients[(na - 1) * nb + j]);
+        for k in 0..6 {
+            if (lo[k] - hi[k]).abs() > WRAP_TOLERANCE * lo[k].abs().max(1.0) {
+                return Err(grid_error(
+                    Some((na - 1) * nb + j),
+                    2 + k,
+                    format!(
+                        "{} at alpha_deg 180 equal to its value {} at alpha_deg -180 (the table \
+                         wraps), found {}",
+                        COEFFICIENT_NAMES[k], lo[k], hi[k]
+                    ),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
+
+fn csv_err(line: usize, column: usize, expected: impl Into<String>) -> AeroError {
+    AeroError::Csv {
+        line,
+        column,
+        expected: expected.into(),
+    }
+}
+
+/// One data row of a coefficient CSV: its line, the 1-based column of each field, the values.
+struct CsvRow {
+    line: usize,
+    column: [usize; 8],
+    values: [f64; 8],
+}
+
+/// The fields of one line (at most `CSV_HEADER.len() + 1`, so that a huge line costs no
+/// memory) with the 1-based character column where each starts (after leading blanks).
+fn split_fields(raw: &str) -> Vec<(usize, &str)> {
+    let mut fields = Vec::with_capacity(CSV_HEADER.len() + 1);
+    let mut column = 1;
+    for piece in raw.splitn(CSV_HEADER.len() + 1, ',') {
+        let trimmed = piece.trim_start();
+        let blanks = piece[..piece.len() - trimmed.len()].chars().count();
+        fields.push((column + blanks, trimmed.trim_end()));
+        column += piece.chars().count() + 1;
+    }
+    fields
+}
+
+/// The header must be exactly [`CSV_HEADER`]; the error points at the first field that is not.
+fn check_header(line: usize, raw: &str, fields: &[(usize, &str)]) -> Result<(), AeroError> {
+    let names: Vec<&str> = fields.iter().map(|f| f.1).collect();
+    if names == CSV_HEADER {
+        return Ok(());
+    }
+    let header = CSV_HEADER.join(",");
+    let missing: Vec<&str> = CSV_HEADER
+        .iter()
+        .filter(|c| !names.contains(c))
+        .copied()
+        .collect();
+    let detail = if missing.is_empty() {
+        "columns out of order or extra columns".to_string()
+    } else {
+        format!("missing column(s) {}", missing.join(", "))
+    };
+    let k = (0..CSV_HEADER.len())
+        .find(|&k| names.get(k) != Some(&CSV_HEADER[k]))
+        .unwrap_or(CSV_HEADER.len());
+    let column = fields
+        .get(k)
+        .map_or_else(|| raw.chars().count() + 1, |f| f.0);
+    Err(csv_err(
+        line,
+        column,
+        format!("the header line `{header}` ({detail})"),
+    ))
+}
+
+/// One data line: eight finite numbers.
+fn parse_row(line: usize, raw: &str, fields: &[(usize, &str)]) -> Result<CsvRow, AeroError> {
+    let n = CSV_HEADER.len();
+    if fields.len() != n {
+        let (column, found) = match fields.get(n) {
+            Some(extra) => (extra.0, format!("more than {n}")),
+            None => (raw.chars().count() + 1, fields.len().to_string()),
+        };
+        return Err(csv_err(
+            line,
+            column,
+            format!(
+                "{n} comma-separated values ({}), found {found}",
+                CSV_HEADER.join(",")
+            ),
+        ));
+    }
+    let mut row = CsvRow {
+        line,
+        column: [0; 8],
+        values: [0.0; 8],
+    };
+    for (c, &(column, field)) in fields.iter().enumerate() {
+        let v: f64 = field.parse().map_err(|_| {
+            csv_err(
+                line,
+                column,
+                format!("a number in column {}", CSV_HEADER[c]),
+            )
+        })?;
+        if !v.is_finite() {
+            return Err(csv_err(
+                line,
+                column,
+                format!("a finite number in column {}", CSV_HEADER[c]),
+            ));
+        }
+        row.column[c] = column;
+        row.values[c] = v;
+    }
+    Ok(row)
+}
+
+/// The header and data rows of a coefficient CSV, and the number of its last line.
+fn parse_rows(text: &str) -> Result<(Vec<CsvRow>, usize), AeroError> {
+    let mut header_seen = false;
+    let mut rows = Vec::new();
+    let mut last_line = 0;
+    for (k, raw) in text.lines().enumerate() {
+        let line = k + 1;
+        last_line = line;
+        let trimmed = raw.trim();
+        if trimmed.is_empty() || trimmed.starts_with('#') {
+            continue;
+        }
+        let fields = split_fields(raw);
+        if header_seen {
+            rows.push(parse_row(line, raw, &fields)?);
+        } else {
+            check_header(line, raw, &fields)?;
+            header_seen = true;
+        }
+    }
+    if !header_seen {
+        return Err(csv_err(
+            last_line.max(1),
+            1,
+            format!("the header line `{}`", CSV_HEADER.join(",")),
+        ));
+    }
+    if rows.is_empty() {
+        return Err(csv_err(last_line + 1, 1, "data rows after the header"));
+    }
+    Ok((rows, last_line))
+}
+
+/// The rectangular grid of the rows: the β grid is the first α block, every later block must
+/// repeat it.
+fn grid_from_rows(rows: &[CsvRow]) -> Result<AeroTableData, AeroError> {
+    let at =
+        |r: &CsvRow, field: usize, expected: String| csv_err(r.line, r.column[field], expected);
+    let first_alpha = rows[0].values[0];
+    let mut beta_deg: Vec<f64> = Vec::new();
+    for r in rows.iter().take_while(|r| r.values[0] == first_alpha) {
+        if let Some(&prev) = beta_deg.last()
+            && r.values[1] <= prev
+        {
+            return Err(at(
+                r,
+                1,
+                format!(
+                    "beta_deg greater than {prev} at alpha_deg {first_alpha}: rows sorted by \
+                     alpha_deg, then by beta_deg (strictly increasing)"
+                ),
+            ));
+        }
+        beta_deg.push(r.values[1]);
+    }
+    let nb = beta_deg.len();
+    let mut alpha_deg: Vec<f64> = Vec::new();
+    let mut coefficients: Vec<[f64; 6]> = Vec::with_capacity(rows.len());
+    for (k, r) in rows.iter().enumerate() {
+        let (j, v) = (k % nb, &r.values);
+        if j == 0 {
+            if let Some(&prev) = alpha_deg.last()
+                && v[0] <= prev
+            {
+                return Err(at(
+                    r,
+                    0,
+                    format!(
+                        "alpha_deg greater than {prev}: rows sorted by alpha_deg (strictly \
+                         increasing), then by beta_deg"
+                    ),
+                ));
+            }
+            alpha_deg.push(v[0]);
+        } else if let Some(&block) = alpha_deg.last()
+            && v[0] != block
+        {
+            return Err(at(
+                r,
+                0,
+                format!(
+                    "alpha_deg {block} until its block has all {nb} beta_deg values (found \
+                     {j}): a rectangular grid"
+                ),
+            ));
+        }
+        if v[1] != beta_deg[j] {
+            return Err(at(
+                r,
+                1,
+                format!(
+                    "beta_deg {} at alpha_deg {} (value {} of the β grid {beta_deg:?} set by \
+                     the first block): a rectangular grid",
+                    beta_deg[j],
+                    v[0],
+                    j + 1
+                ),
+            ));
+        }
+        coefficients.push([v[2], v[3], v[4], v[5], v[6], v[7]]);
+    }
+    if !rows.len().is_multiple_of(nb) {
+        let r = &rows[rows.len() - 1];
+        return Err(csv_err(
+            r.line + 1,
+            1,
+            format!(
+                "the block of alpha_deg {} to go on after {} of {nb} beta_deg values: a \
+                 rectangular grid",
+                r.values[0],
+                rows.len() % nb
+            ),
+        ));
+    }
+    Ok(AeroTableData {
+        alpha_deg,
+        beta_deg,
+        coefficients,
+    })
 }
 
 #[cfg(test)]
