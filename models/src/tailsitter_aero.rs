@@ -180,6 +180,16 @@ impl AeroParams {
     }
 }
 
+/// Below this airspeed (m/s) the angle of attack and the sideslip are defined as 0.
+///
+/// At hover the airspeed is rounding noise (~1e-16 m/s from an integrator), whose direction,
+/// and so `atan2`, is arbitrary: α flipped between −π and +1e-16 from one master to the next.
+/// Nothing physical depends on the angles there: the force is ∝ V², ½ρV²S = 8.5e-8 N per unit
+/// coefficient at 1e-3 m/s (Hong Hu, sea level), 4e-9 of the weight. The threshold is far above
+/// rounding noise and far below any airspeed the controllers act on (the flatness transform's
+/// low-airspeed branch starts at 0.5 m/s, the nominal velocity noise is 5 cm/s).
+pub const ANGLE_MIN_AIRSPEED: f64 = 1e-3;
+
 /// Airspeed and aerodynamic angles (eq. (8)–(9)).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct AirData {
@@ -187,14 +197,14 @@ pub struct AirData {
     pub airspeed_body: Vector3<f64>,
     /// Airspeed V = ‖v_a‖, m/s.
     pub airspeed: f64,
-    /// Angle of attack α = atan2(v_z^B, v_x^B) ∈ (−π, π], rad.
+    /// Angle of attack α = atan2(v_z^B, v_x^B) ∈ (−π, π], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
     pub angle_of_attack: f64,
-    /// Sideslip β = asin(v_y^B / V) ∈ [−π/2, π/2], rad.
+    /// Sideslip β = asin(v_y^B / V) ∈ [−π/2, π/2], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
     pub sideslip: f64,
 }
 
 /// Eq. (8)–(9) from world velocity and wind (NED) and the body-to-world attitude. α uses the
-/// full atan2 range; at V = 0, α = β = 0 (never NaN for finite inputs).
+/// full atan2 range; below [`ANGLE_MIN_AIRSPEED`] (and for a NaN airspeed) α = β = 0.
 pub fn air_data(
     velocity: &Vector3<f64>,
     attitude: &UnitQuaternion<f64>,
@@ -202,7 +212,7 @@ pub fn air_data(
 ) -> AirData {
     let airspeed_body = attitude.inverse_transform_vector(&(velocity - wind));
     let airspeed = airspeed_body.norm();
-    let (angle_of_attack, sideslip) = if airspeed > 0.0 {
+    let (angle_of_attack, sideslip) = if airspeed >= ANGLE_MIN_AIRSPEED {
         (
             airspeed_body.z.atan2(airspeed_body.x),
             (airspeed_body.y / airspeed).clamp(-1.0, 1.0).asin(),
@@ -254,7 +264,10 @@ impl TailsitterAero {
     /// body x–z plane, side force along `y_b`).
     /// `M_a = ½ρV²S [b C_l, c̄ C_m, b C_n] + ½ρVS [b²/2 C_lp p, c̄²/2 C_mq q, b²/2 C_nr r]`:
     /// roll and yaw referenced to the span as in Etkin & Reid (the paper's eq. (5) writes c̄
-    /// for all three). At V = 0 force and moment are exactly zero.
+    /// for all three). The coefficients are taken at the angles of [`air_data`], so below
+    /// [`ANGLE_MIN_AIRSPEED`] at (0, 0): the loads there are deterministic and tend to 0 with
+    /// V (the static part jumps by at most ½ρV²S·ΔC ≈ 2e-7 N at the threshold). At V = 0 force
+    /// and moment are exactly zero.
     pub fn evaluate(
         &self,
         velocity: &Vector3<f64>,

@@ -13,9 +13,15 @@ use serde::{Deserialize, Serialize};
 use super::noise::WingCoefficientNoise;
 use super::params::{AnnularParams, WingFit};
 
-/// Below this airspeed (m/s) the air frame is undefined in practice and the loads, which
-/// scale with V², are below 1e-18 N: [`wing_loads`] returns zero loads and α = 0.
-pub const AIRSPEED_EPSILON: f64 = 1e-9;
+/// Below this airspeed (m/s) the air frame is undefined in practice: [`wing_loads`] returns
+/// zero loads and α = 0.
+///
+/// At hover the airspeed is rounding noise whose direction, and so α, is arbitrary (anything
+/// in [0, π] from one master to the next). The loads scale with V²: ½ρV²S = 5.2e-8 N per unit
+/// coefficient at 1e-3 m/s (white wing, sea level), 8e-9 of the weight, so dropping them is
+/// not felt; the threshold is far above rounding noise and far below the airspeeds the
+/// cascade acts on.
+pub const AIRSPEED_EPSILON: f64 = 1e-3;
 
 /// Lift, drag and pitching-moment coefficients `C_WL`, `C_WD`, `C_WP` (reference area S,
 /// reference length c).

@@ -238,7 +238,7 @@ impl Unit for WingAero {
         .var(real("force", FORCE, "N").output().vector(3).components(XYZ).depends_on(inputs()).describe("Wing force F_W^B = R_A^B (F_WD, 0, F_WL), eq. (11), body frame"))
         .var(real("moment", MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(inputs()).describe("Wing moment M_W^B = R_A^B (0, M_WP, 0), eq. (12), body frame, about the centre of mass (quarter chord)"))
         .var(real("airspeed", AIRSPEED, "m/s").output().depends_on((VELOCITY..VELOCITY + 3).chain(WIND..WIND + 3)).describe("Airspeed V_inf = |wind - v|"))
-        .var(real("angle_of_attack", ANGLE_OF_ATTACK, "rad").output().display_unit("deg").depends_on(inputs()).describe("Angle of attack alpha = arccos(-v_A/B,z^B / V_inf) in [0, pi], eq. (16); 0 below 1e-9 m/s"))
+        .var(real("angle_of_attack", ANGLE_OF_ATTACK, "rad").output().display_unit("deg").depends_on(inputs()).describe("Angle of attack alpha = arccos(-v_A/B,z^B / V_inf) in [0, pi], eq. (16); 0, with zero loads, below an airspeed of 1e-3 m/s (at hover the airflow is rounding noise of arbitrary direction, and the loads there are ~1e-7 N)"))
         .var(real("lift_coefficient", LIFT_COEFFICIENT, "1").output().depends_on(inputs()).describe("Lift coefficient C_WL(alpha, t) = mean fit eq. (19) + noise, eq. (17)"))
         .var(real("drag_coefficient", DRAG_COEFFICIENT, "1").output().depends_on(inputs()).describe("Drag coefficient C_WD(alpha, t) = mean fit eq. (20) + noise"))
         .var(real("moment_coefficient", MOMENT_COEFFICIENT, "1").output().depends_on(inputs()).describe("Pitching-moment coefficient C_WP(alpha, t) = mean fit eq. (22) + noise"))

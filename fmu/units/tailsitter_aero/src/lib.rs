@@ -44,8 +44,8 @@ impl Unit for Aero {
         .var(real("aero_force", AERO_FORCE, "N").output().vector(3).components(XYZ).depends_on(inputs()).describe("Aerodynamic force f_a, body frame, eq. (3)/(6)"))
         .var(real("aero_moment", AERO_MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(inputs()).describe("Aerodynamic moment M_a = (L, M, N), body frame, eq. (4)-(5)"))
         .var(real("airspeed", AIRSPEED, "m/s").output().depends_on((VELOCITY..VELOCITY + 3).chain(WIND..WIND + 3)).describe("Airspeed V = |v - w|, eq. (9)"))
-        .var(real("angle_of_attack", ANGLE_OF_ATTACK, "rad").output().display_unit("deg").depends_on(inputs()).describe("Angle of attack alpha = atan2(v_az, v_ax) in body axes, full +-pi, eq. (9)"))
-        .var(real("sideslip", SIDESLIP, "rad").output().display_unit("deg").depends_on(inputs()).describe("Sideslip beta = asin(v_ay / V), eq. (9)"));
+        .var(real("angle_of_attack", ANGLE_OF_ATTACK, "rad").output().display_unit("deg").depends_on(inputs()).describe("Angle of attack alpha = atan2(v_az, v_ax) in body axes, full +-pi, eq. (9); 0 below an airspeed of 1e-3 m/s (at hover the airflow is rounding noise of arbitrary direction, and the loads there are ~1e-7 N)"))
+        .var(real("sideslip", SIDESLIP, "rad").output().display_unit("deg").depends_on(inputs()).describe("Sideslip beta = asin(v_ay / V), eq. (9); 0 below an airspeed of 1e-3 m/s (like angle_of_attack)"));
         unit_params::aero::declare(info, AERO_PARAMS)
     }
 
