@@ -108,8 +108,10 @@ pub struct MpcParams {
     /// clarabel iteration limit.
     pub max_iter: u32,
     /// clarabel wall-clock limit, s (a slower solve falls back to the reference input).
-    /// Default ∞: a wall-clock limit makes runs depend on the machine (ARCHITECTURE.md §3.6), so
-    /// "slow" is bounded by `max_iter` unless a real-time deployment sets this.
+    /// Default ∞, clarabel's own default. A finite limit makes the command, and everything
+    /// downstream of it, depend on the machine's speed and load: runs are then not
+    /// reproducible (ARCHITECTURE.md §3.6). "Slow" is bounded by `max_iter` unless a real-time
+    /// deployment sets this; the `mpc` unit does not expose it.
     pub time_limit_s: f64,
 }
 
@@ -278,7 +280,8 @@ pub struct Command {
     pub status: SolverStatus,
     /// Path taken.
     pub path: QpPath,
-    /// Wall time of the whole step (linearize, build, solve, command), s.
+    /// Wall time of the whole step (linearize, build, solve, command), s: a measurement of the
+    /// machine, the one field that varies from run to run; nothing else depends on it.
     pub solve_time_s: f64,
     /// clarabel iterations (0 on the unconstrained path).
     pub iterations: u32,

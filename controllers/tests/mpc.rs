@@ -788,6 +788,23 @@ fn non_finite_inputs_fall_back() {
     assert!((c.input() - preview[0].input()).norm() < 1e-12);
 }
 
+/// The default configuration (what the `mpc` unit uses) has no wall-clock limit, so no command
+/// depends on the machine's speed or load: a clarabel solve that takes long still ends on the
+/// iteration limit only, and two fresh controllers answer identically.
+#[test]
+fn default_configuration_has_no_wall_clock_limit() {
+    assert_eq!(MpcParams::honghu().time_limit_s, f64::INFINITY);
+    assert_eq!(MpcParams::default(), MpcParams::honghu());
+    let zero = Vector3::zeros();
+    let preview = preview_at(&trajectory("hover"), 1.0, &zero);
+    let far = perturbed(&preview[0], [0.0, 0.0, 3.0], [0.0; 3], [0.0; 3]);
+    let (mut a, mut b) = (Mpc::honghu(), Mpc::honghu());
+    let (ca, cb) = (a.step(&far, &preview, &zero), b.step(&far, &preview, &zero));
+    assert_eq!(ca.path, QpPath::Clarabel);
+    assert_eq!(ca.status, SolverStatus::Solved, "{ca:?}");
+    assert_eq!((ca.input(), ca.iterations), (cb.input(), cb.iterations));
+}
+
 /// A clone taken mid-run (an FMU state snapshot) continues bit for bit, on both paths.
 #[test]
 fn clone_continues_bit_for_bit() {
