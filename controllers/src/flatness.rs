@@ -23,6 +23,7 @@ use nalgebra::{
 };
 use num_dual::{Dual64, DualNum, DualSVec64};
 use serde::{Deserialize, Serialize};
+use vtol_models::limits::{self, Range};
 use vtol_models::rigid_body::RigidBodyParams;
 use vtol_models::tailsitter_aero::TailsitterAero;
 
@@ -92,6 +93,12 @@ impl FlatnessParams {
             min_specific_force: 1e-3 * honghu::GRAVITY,
         }
     }
+
+    /// Range of `v_min`, m/s: > 0 (the branch test divides by the airspeed), and no transition
+    /// of a small VTOL happens above 50 m/s.
+    pub const V_MIN: Range = 1e-3..=50.0;
+    /// Range of `gamma_min`, rad: strictly inside (0, π/2).
+    pub const GAMMA_MIN: Range = 1e-6..=(std::f64::consts::FRAC_PI_2 - 1e-6);
 }
 
 /// State carried between calls (Algorithm 1, lines 1, 19, 24).
@@ -309,8 +316,9 @@ fn wrap(a: f64) -> f64 {
 }
 
 impl Flatness {
-    /// Validates the parameters (mass, inertia, gravity as `RigidBodyParams`, thresholds,
-    /// aerodynamic parameters).
+    /// Validates the parameters (mass, inertia, gravity as `RigidBodyParams`, the thresholds
+    /// in [`FlatnessParams::V_MIN`] and [`FlatnessParams::GAMMA_MIN`], the aerodynamic
+    /// parameters).
     pub fn new(params: FlatnessParams, aero: TailsitterAero) -> Result<Self, FlatnessError> {
         RigidBodyParams {
             mass: params.mass,
@@ -322,21 +330,10 @@ impl Flatness {
         if params.gravity.norm() == 0.0 {
             return Err(parameter("gravity", "0", "must be non-zero"));
         }
-        if !(params.v_min.is_finite() && params.v_min > 0.0) {
-            return Err(parameter(
-                "v_min",
-                params.v_min,
-                "must be finite and > 0 m/s",
-            ));
-        }
-        if !(params.gamma_min.is_finite() && params.gamma_min > 0.0 && params.gamma_min < 0.5 * PI)
-        {
-            return Err(parameter(
-                "gamma_min",
-                params.gamma_min,
-                "must be in (0, π/2) rad",
-            ));
-        }
+        limits::check(params.v_min, &FlatnessParams::V_MIN, "m/s")
+            .map_err(|r| parameter("v_min", params.v_min, &r))?;
+        limits::check(params.gamma_min, &FlatnessParams::GAMMA_MIN, "rad")
+            .map_err(|r| parameter("gamma_min", params.gamma_min, &r))?;
         if !(params.min_specific_force.is_finite() && params.min_specific_force > 0.0) {
             return Err(parameter(
                 "min_specific_force",

@@ -39,6 +39,7 @@ use clarabel::solver::{
 };
 use nalgebra::{DMatrix, DVector, Matrix3, SMatrix, SVector, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+use vtol_models::limits::{self, Range};
 use vtol_models::tailsitter_aero::TailsitterAero;
 
 use crate::flatness::{Flatness, FlatnessError, Memory, Reference, aero_force_jacobian};
@@ -136,6 +137,15 @@ impl MpcParams {
             time_limit_s: f64::INFINITY,
         }
     }
+}
+
+impl MpcParams {
+    /// Range of the entries of Q and P_N (≥ 0; Lu §8.1: ≤ 1800).
+    pub const WEIGHT: Range = 0.0..=1e8;
+    /// Range of the entries of R (> 0: the Riccati recursion inverts R + BᵀPB).
+    pub const INPUT_WEIGHT: Range = 1e-8..=1e8;
+    /// Range of `max_iter`: at least one clarabel iteration, and a bound on the work of a step.
+    pub const MAX_ITER: std::ops::RangeInclusive<u32> = 1..=10_000;
 }
 
 impl Default for MpcParams {
@@ -303,7 +313,7 @@ pub enum MpcError {
     Parameter {
         name: &'static str,
         value: String,
-        reason: &'static str,
+        reason: String,
     },
 }
 
@@ -493,12 +503,25 @@ impl std::fmt::Debug for Mpc {
     }
 }
 
-fn parameter(name: &'static str, value: impl std::fmt::Debug, reason: &'static str) -> MpcError {
+fn parameter(name: &'static str, value: impl std::fmt::Debug, reason: &str) -> MpcError {
     MpcError::Parameter {
         name,
         value: format!("{value:?}"),
-        reason,
+        reason: reason.to_string(),
     }
+}
+
+/// Every entry of `values` in `range`, or the error naming `name`.
+fn all_within(
+    name: &'static str,
+    values: &[f64],
+    range: &Range,
+    unit: &str,
+) -> Result<(), MpcError> {
+    for v in values {
+        limits::check(*v, range, unit).map_err(|r| parameter(name, values, &r))?;
+    }
+    Ok(())
 }
 
 /// What an [`Mpc`] serializes to.
@@ -537,36 +560,42 @@ impl Mpc {
         if !(1..=MAX_HORIZON).contains(&p.horizon) {
             return Err(parameter("horizon", p.horizon, "must be in 1..=12"));
         }
-        if !(p.dt.is_finite() && p.dt > 0.0) {
-            return Err(parameter("dt", p.dt, "must be finite and > 0 s"));
-        }
-        if !p.q_diag.iter().all(|x| x.is_finite() && *x >= 0.0) {
-            return Err(parameter("q_diag", p.q_diag, "must be finite and >= 0"));
-        }
-        if !p.p_diag.iter().all(|x| x.is_finite() && *x >= 0.0) {
-            return Err(parameter("p_diag", p.p_diag, "must be finite and >= 0"));
-        }
-        if !p.r_diag.iter().all(|x| x.is_finite() && *x > 0.0) {
-            return Err(parameter("r_diag", p.r_diag, "must be finite and > 0"));
-        }
-        let bounds_ok = (0..NU)
-            .all(|i| p.u_min[i].is_finite() && p.u_max[i].is_finite() && p.u_min[i] < p.u_max[i]);
-        if !bounds_ok {
+        limits::check(p.dt, &limits::SAMPLE_PERIOD, "s").map_err(|r| parameter("dt", p.dt, &r))?;
+        all_within("q_diag", &p.q_diag, &MpcParams::WEIGHT, "")?;
+        all_within("p_diag", &p.p_diag, &MpcParams::WEIGHT, "")?;
+        all_within("r_diag", &p.r_diag, &MpcParams::INPUT_WEIGHT, "")?;
+        all_within(
+            "u_min/u_max",
+            &[p.u_min[0], p.u_max[0]],
+            &limits::ACCELERATION,
+            "m/s²",
+        )?;
+        all_within(
+            "u_min/u_max",
+            &p.u_min[1..],
+            &limits::ANGULAR_VELOCITY,
+            "rad/s",
+        )?;
+        all_within(
+            "u_min/u_max",
+            &p.u_max[1..],
+            &limits::ANGULAR_VELOCITY,
+            "rad/s",
+        )?;
+        if !(0..NU).all(|i| p.u_min[i] < p.u_max[i]) {
             return Err(parameter(
                 "u_min/u_max",
                 (p.u_min, p.u_max),
-                "must be finite with u_min < u_max",
+                "must have u_min < u_max",
             ));
         }
-        if p.max_iter == 0 {
-            return Err(parameter("max_iter", p.max_iter, "must be >= 1"));
+        if !MpcParams::MAX_ITER.contains(&p.max_iter) {
+            return Err(parameter("max_iter", p.max_iter, "must be in 1..=10000"));
         }
         if p.time_limit_s.is_nan() || p.time_limit_s <= 0.0 {
             return Err(parameter("time_limit_s", p.time_limit_s, "must be > 0 s"));
         }
-        if !(mass.is_finite() && mass > 0.0) {
-            return Err(parameter("mass", mass, "must be finite and > 0 kg"));
-        }
+        limits::check(mass, &limits::MASS, "kg").map_err(|r| parameter("mass", mass, &r))?;
         aero.params
             .validate()
             .map_err(|_| parameter("aero", aero.params, "invalid aerodynamic parameters"))?;

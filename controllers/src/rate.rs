@@ -29,6 +29,7 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use vtol_models::honghu;
+use vtol_models::limits::{self, Range};
 use vtol_models::propulsion::{self, MixResult, Mixer, PropulsionError, PropulsionParams};
 
 /// A parameter that failed [`RateParams::validate`].
@@ -164,61 +165,65 @@ impl RateParams {
         self.hover_throttle / honghu::GRAVITY
     }
 
-    /// Checks every field; the error names it. Gains, filter and limits finite and ≥ 0,
-    /// `sample_period` and `max_torque` finite and > 0, `hover_throttle` in (0, 1], and the
-    /// propulsion model valid.
+    /// Range of `kp`, normalized torque per rad/s (Hong Hu: 0.17–3.5).
+    pub const KP: Range = 0.0..=1e3;
+    /// Range of `ki`, normalized torque per rad (Hong Hu: 0.43–8.8).
+    pub const KI: Range = 0.0..=1e4;
+    /// Range of `kd`, normalized torque per rad/s² (Hong Hu: ≤ 0.01).
+    pub const KD: Range = 0.0..=100.0;
+    /// Range of the command weight b of `(b s + z)/(s + z)` (1 = plain PID; Hong Hu 0.854).
+    pub const SETPOINT_WEIGHT: Range = 0.0..=10.0;
+    /// Range of the derivative filter time constant, s (0 = unfiltered).
+    pub const D_FILTER: Range = 0.0..=10.0;
+    /// Range of each integrator bound, normalized torque (the torque itself is clamped to ±1).
+    pub const INTEGRATOR_LIMIT: Range = 0.0..=10.0;
+    /// Range of the torque per unit normalized torque, N·m (> 0: the mixer divides by it).
+    pub const MAX_TORQUE: Range = 1e-6..=1e4;
+    /// Range of the hover throttle thr_h (> 0: k_T = thr_h / 9.81 maps a_T to throttle).
+    pub const HOVER_THROTTLE: Range = 1e-3..=1.0;
+
+    /// Checks every field against its range ([`limits::SAMPLE_PERIOD`] and the associated
+    /// constants); the error names it. The propulsion model must be valid too.
     pub fn validate(&self) -> Result<(), RateError> {
-        let check = |field: &'static str, v: f64, strict: bool, unit: &str| {
-            let ok = v.is_finite() && if strict { v > 0.0 } else { v >= 0.0 };
-            if ok {
-                Ok(())
-            } else {
-                let op = if strict { ">" } else { ">=" };
-                Err(invalid(
-                    field,
-                    v.to_string(),
-                    format!("must be finite and {op} 0 ({unit})"),
-                ))
-            }
+        let check = |field: &'static str, v: f64, range: &Range, unit: &str| {
+            limits::check(v, range, unit).map_err(|r| invalid(field, v.to_string(), r))
         };
-        check("sample_period", self.sample_period, true, "s")?;
-        for (field, arr, strict, unit) in [
-            ("kp", &self.kp, false, "1/(rad/s)"),
-            ("ki", &self.ki, false, "1/rad"),
-            ("kd", &self.kd, false, "s²/rad"),
-            ("setpoint_weight", &self.setpoint_weight, false, "1"),
+        check(
+            "sample_period",
+            self.sample_period,
+            &limits::SAMPLE_PERIOD,
+            "s",
+        )?;
+        for (field, arr, range, unit) in [
+            ("kp", &self.kp, &Self::KP, "1/(rad/s)"),
+            ("ki", &self.ki, &Self::KI, "1/rad"),
+            ("kd", &self.kd, &Self::KD, "s²/rad"),
+            (
+                "setpoint_weight",
+                &self.setpoint_weight,
+                &Self::SETPOINT_WEIGHT,
+                "",
+            ),
             (
                 "integrator_limit",
                 &self.integrator_limit,
-                false,
+                &Self::INTEGRATOR_LIMIT,
                 "normalized",
             ),
-            ("max_torque", &self.max_torque, true, "N·m"),
+            ("max_torque", &self.max_torque, &Self::MAX_TORQUE, "N·m"),
         ] {
             for &v in arr {
-                check(field, v, strict, unit).map_err(|_| {
-                    invalid(
-                        field,
-                        format!("{arr:?}"),
-                        format!(
-                            "every entry must be finite and {} 0 ({unit})",
-                            if strict { ">" } else { ">=" }
-                        ),
-                    )
-                })?;
+                limits::check(v, range, unit)
+                    .map_err(|r| invalid(field, format!("{arr:?}"), format!("every entry {r}")))?;
             }
         }
-        check("d_filter", self.d_filter, false, "s")?;
-        if !(self.hover_throttle.is_finite()
-            && self.hover_throttle > 0.0
-            && self.hover_throttle <= 1.0)
-        {
-            return Err(invalid(
-                "hover_throttle",
-                self.hover_throttle.to_string(),
-                "must be in (0, 1]",
-            ));
-        }
+        check("d_filter", self.d_filter, &Self::D_FILTER, "s")?;
+        check(
+            "hover_throttle",
+            self.hover_throttle,
+            &Self::HOVER_THROTTLE,
+            "",
+        )?;
         self.propulsion.validate()?;
         Ok(())
     }

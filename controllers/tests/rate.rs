@@ -127,6 +127,29 @@ fn default_gains_are_documented() {
     assert!((p.d_filter - 0.005).abs() < 1e-15);
 }
 
+/// Values the FMU's declared ranges refuse are refused by the library too (the same ranges).
+#[test]
+fn out_of_range_parameters_are_refused() {
+    let bad = |f: &dyn Fn(&mut RateParams)| {
+        let mut p = RateParams::honghu();
+        f(&mut p);
+        RateController::new(p).unwrap_err().to_string()
+    };
+    let e = bad(&|p| p.propulsion.max_rotor_speed = 5e-324);
+    assert!(
+        e.contains("max_rotor_speed") && e.contains("[1, 10000]"),
+        "{e}"
+    );
+    let e = bad(&|p| p.hover_throttle = 0.0);
+    assert!(e.contains("hover_throttle"), "{e}");
+    let e = bad(&|p| p.kp[1] = 1e300);
+    assert!(e.contains("kp") && e.contains("[0, 1000]"), "{e}");
+    let e = bad(&|p| p.sample_period = 5e-324);
+    assert!(e.contains("sample_period"), "{e}");
+    let e = bad(&|p| p.max_torque[0] = 0.0);
+    assert!(e.contains("max_torque"), "{e}");
+}
+
 #[test]
 fn thrust_map_gives_hover_throttle() {
     let mut c = RateController::new(RateParams::honghu()).unwrap();

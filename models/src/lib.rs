@@ -7,6 +7,7 @@
 
 pub mod annular;
 pub mod honghu;
+pub mod limits;
 pub mod propulsion;
 pub mod rigid_body;
 pub mod sensors;

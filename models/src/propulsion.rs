@@ -37,7 +37,7 @@
 use nalgebra::{Matrix4, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
-use crate::honghu;
+use crate::{honghu, limits};
 
 /// A parameter that failed [`PropulsionParams::validate`]; names the field and its value.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -98,37 +98,45 @@ impl PropulsionParams {
         }
     }
 
-    /// Checks the parameters: `time_constant`, `max_rotor_speed`, `thrust_coefficient`,
-    /// `torque_coefficient` finite and > 0; `rotor_positions` finite; every `spin` exactly ±1;
-    /// and the geometry must give a full-rank allocation in which a pure collective thrust
-    /// raises every rotor (otherwise [`mix`] has no meaning). The error names the field.
+    /// Checks the parameters: `time_constant` in [`limits::MOTOR_TIME_CONSTANT`],
+    /// `max_rotor_speed` in [`limits::MAX_ROTOR_SPEED`], `thrust_coefficient` and
+    /// `torque_coefficient` in [`limits::THRUST_COEFFICIENT`] and
+    /// [`limits::TORQUE_COEFFICIENT`], each `rotor_positions` component in
+    /// [`limits::OFFSET`]; every `spin` exactly ±1; and the geometry must give a full-rank
+    /// allocation in which a pure collective thrust raises every rotor (otherwise [`mix`] has
+    /// no meaning). The error names the field.
     pub fn validate(&self) -> Result<(), PropulsionError> {
-        let positive = |field: &'static str, v: f64, unit: &str| {
-            if v.is_finite() && v > 0.0 {
-                Ok(())
-            } else {
-                Err(invalid(
-                    field,
-                    v.to_string(),
-                    format!("must be finite and > 0 ({unit})"),
-                ))
-            }
+        let within = |field: &'static str, v: f64, range: &limits::Range, unit: &str| {
+            limits::check(v, range, unit).map_err(|r| invalid(field, v.to_string(), r))
         };
-        positive("time_constant", self.time_constant, "s")?;
-        positive("max_rotor_speed", self.max_rotor_speed, "rad/s")?;
-        positive("thrust_coefficient", self.thrust_coefficient, "N·s²/rad²")?;
-        positive("torque_coefficient", self.torque_coefficient, "N·m·s²/rad²")?;
+        within(
+            "time_constant",
+            self.time_constant,
+            &limits::MOTOR_TIME_CONSTANT,
+            "s",
+        )?;
+        within(
+            "max_rotor_speed",
+            self.max_rotor_speed,
+            &limits::MAX_ROTOR_SPEED,
+            "rad/s",
+        )?;
+        within(
+            "thrust_coefficient",
+            self.thrust_coefficient,
+            &limits::THRUST_COEFFICIENT,
+            "N·s²/rad²",
+        )?;
+        within(
+            "torque_coefficient",
+            self.torque_coefficient,
+            &limits::TORQUE_COEFFICIENT,
+            "N·m·s²/rad²",
+        )?;
         let positions = || format!("{:?}", self.rotor_positions.map(|r| [r.x, r.y, r.z]));
-        if self
-            .rotor_positions
-            .iter()
-            .any(|r| r.iter().any(|c| !c.is_finite()))
-        {
-            return Err(invalid(
-                "rotor_positions",
-                positions(),
-                "must be finite (m)",
-            ));
+        for c in self.rotor_positions.iter().flat_map(|r| r.iter()) {
+            limits::check(*c, &limits::OFFSET, "m per component")
+                .map_err(|r| invalid("rotor_positions", positions(), r))?;
         }
         if self.spin.iter().any(|&s| s != 1.0 && s != -1.0) {
             return Err(invalid(

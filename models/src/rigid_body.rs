@@ -11,6 +11,8 @@
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::limits;
+
 /// A parameter that failed [`RigidBodyParams::validate`]; names the field and its value so the
 /// FMU layer can report it through the FMI logger.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -60,26 +62,27 @@ pub struct RigidBodyParams {
 }
 
 impl RigidBodyParams {
-    /// Checks that the parameters describe a physical rigid body: `mass` finite and > 0;
-    /// `inertia` finite, symmetric, positive definite and with principal moments obeying the
-    /// triangle inequalities `J_i + J_j ≥ J_k` (true of every real mass distribution);
-    /// `gravity` finite. The error names the offending field and its value.
+    /// Checks that the parameters describe a physical rigid body: `mass` in
+    /// [`limits::MASS`]; `inertia` with its diagonal in [`limits::INERTIA`] and the rest in
+    /// [`limits::INERTIA_PRODUCT`], symmetric, positive definite and with principal moments
+    /// obeying the triangle inequalities `J_i + J_j ≥ J_k` (true of every real mass
+    /// distribution); each `gravity` component in [`limits::GRAVITY`]. The error names the
+    /// offending field and its value.
     pub fn validate(&self) -> Result<(), RigidBodyError> {
-        if !(self.mass.is_finite() && self.mass > 0.0) {
-            return Err(invalid(
-                "mass",
-                self.mass.to_string(),
-                "must be finite and > 0 (kg)",
-            ));
-        }
+        limits::check(self.mass, &limits::MASS, "kg")
+            .map_err(|r| invalid("mass", self.mass.to_string(), r))?;
         let j = &self.inertia;
         let jv = || fmt_matrix(j);
-        if j.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(
-                "inertia",
-                jv(),
-                "all entries must be finite (kg·m²)",
-            ));
+        for r in 0..3 {
+            for c in 0..3 {
+                let (range, what) = if r == c {
+                    (&limits::INERTIA, "moments of inertia (diagonal)")
+                } else {
+                    (&limits::INERTIA_PRODUCT, "products of inertia")
+                };
+                limits::check(j[(r, c)], range, "kg·m²")
+                    .map_err(|reason| invalid("inertia", jv(), format!("{what} {reason}")))?;
+            }
         }
         let scale = j.iter().fold(0.0_f64, |a, x| a.max(x.abs()));
         if scale == 0.0 {
@@ -119,12 +122,9 @@ impl RigidBodyParams {
                 ),
             ));
         }
-        if self.gravity.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(
-                "gravity",
-                fmt_vector(&self.gravity),
-                "must be finite (m/s²)",
-            ));
+        for g in self.gravity.iter() {
+            limits::check(*g, &limits::GRAVITY, "m/s² per component")
+                .map_err(|r| invalid("gravity", fmt_vector(&self.gravity), r))?;
         }
         Ok(())
     }

@@ -23,6 +23,7 @@ use rand::Rng;
 use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
+use crate::limits;
 use crate::rigid_body::RigidBodyState;
 
 const DEG: f64 = std::f64::consts::PI / 180.0;
@@ -89,22 +90,31 @@ impl SensorParams {
         }
     }
 
-    /// Every σ must be finite and ≥ 0; the error names the field.
+    /// Every σ in [`limits::NOISE_STD`], `correlation_time` in
+    /// [`limits::FILTER_TIME_CONSTANT`] (0 = white); the error names the field.
     pub fn validate(&self) -> Result<(), SensorError> {
-        for (field, v, unit) in [
-            ("position_std", self.position_std, "m"),
-            ("velocity_std", self.velocity_std, "m/s"),
-            ("attitude_std", self.attitude_std, "rad"),
-            ("angular_velocity_std", self.angular_velocity_std, "rad/s"),
-            ("correlation_time", self.correlation_time, "s"),
+        for (field, v, range, unit) in [
+            ("position_std", self.position_std, &limits::NOISE_STD, "m"),
+            ("velocity_std", self.velocity_std, &limits::NOISE_STD, "m/s"),
+            ("attitude_std", self.attitude_std, &limits::NOISE_STD, "rad"),
+            (
+                "angular_velocity_std",
+                self.angular_velocity_std,
+                &limits::NOISE_STD,
+                "rad/s",
+            ),
+            (
+                "correlation_time",
+                self.correlation_time,
+                &limits::FILTER_TIME_CONSTANT,
+                "s",
+            ),
         ] {
-            if !(v.is_finite() && v >= 0.0) {
-                return Err(SensorError::InvalidParameter {
-                    field,
-                    value: v.to_string(),
-                    reason: format!("must be finite and >= 0 ({unit})"),
-                });
-            }
+            limits::check(v, range, unit).map_err(|reason| SensorError::InvalidParameter {
+                field,
+                value: v.to_string(),
+                reason,
+            })?;
         }
         Ok(())
     }
@@ -191,16 +201,16 @@ pub struct Sensor {
 }
 
 impl Sensor {
-    /// Validates the parameters; `period` > 0 s.
+    /// Validates the parameters; `period` in [`limits::SAMPLE_PERIOD`].
     pub fn new(params: SensorParams, period: f64) -> Result<Self, SensorError> {
         params.validate()?;
-        if !(period.is_finite() && period > 0.0) {
-            return Err(SensorError::InvalidParameter {
+        limits::check(period, &limits::SAMPLE_PERIOD, "s").map_err(|reason| {
+            SensorError::InvalidParameter {
                 field: "sample_period",
                 value: period.to_string(),
-                reason: "must be finite and > 0 (s)".into(),
-            });
-        }
+                reason,
+            }
+        })?;
         let tau = params.correlation_time;
         Ok(Sensor {
             params,

@@ -7,7 +7,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::honghu;
+use crate::{honghu, limits};
 
 mod envelope;
 mod spline;
@@ -40,7 +40,7 @@ pub enum AeroError {
     Parameter {
         name: &'static str,
         value: f64,
-        reason: &'static str,
+        reason: String,
     },
 }
 
@@ -145,36 +145,33 @@ impl AeroParams {
         }
     }
 
-    /// Checks that geometry and density are finite and > 0 and the damping finite and ≤ 0.
+    /// Checks each field against its physical range: `air_density` in
+    /// [`limits::AIR_DENSITY`], `wing_area` in [`limits::AREA`], `mean_chord` and `span` in
+    /// [`limits::LENGTH`], the damping derivatives in [`limits::DAMPING_DERIVATIVE`] (≤ 0).
     pub fn validate(&self) -> Result<(), AeroError> {
-        let positive = [
-            ("air_density", self.air_density),
-            ("wing_area", self.wing_area),
-            ("mean_chord", self.mean_chord),
-            ("span", self.span),
+        let fields = [
+            ("air_density", self.air_density, &limits::AIR_DENSITY),
+            ("wing_area", self.wing_area, &limits::AREA),
+            ("mean_chord", self.mean_chord, &limits::LENGTH),
+            ("span", self.span, &limits::LENGTH),
+            (
+                "roll_damping",
+                self.roll_damping,
+                &limits::DAMPING_DERIVATIVE,
+            ),
+            (
+                "pitch_damping",
+                self.pitch_damping,
+                &limits::DAMPING_DERIVATIVE,
+            ),
+            ("yaw_damping", self.yaw_damping, &limits::DAMPING_DERIVATIVE),
         ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(AeroError::Parameter {
-                    name,
-                    value,
-                    reason: "must be finite and > 0",
-                });
-            }
-        }
-        let damping = [
-            ("roll_damping", self.roll_damping),
-            ("pitch_damping", self.pitch_damping),
-            ("yaw_damping", self.yaw_damping),
-        ];
-        for (name, value) in damping {
-            if !(value.is_finite() && value <= 0.0) {
-                return Err(AeroError::Parameter {
-                    name,
-                    value,
-                    reason: "must be finite and <= 0 (a damping derivative)",
-                });
-            }
+        for (name, value, range) in fields {
+            limits::check(value, range, "").map_err(|reason| AeroError::Parameter {
+                name,
+                value,
+                reason,
+            })?;
         }
         Ok(())
     }

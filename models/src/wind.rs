@@ -27,6 +27,8 @@ use rand::Rng;
 use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
+use crate::limits;
+
 /// One international foot, m.
 pub const FOOT: f64 = 0.3048;
 /// One knot, m/s.
@@ -115,30 +117,39 @@ fn fmt_vector(v: &Vector3<f64>) -> String {
 }
 
 impl WindParams {
-    /// Checks every field is finite, non-negative where a negative value has no meaning, and
+    /// Checks every field against its physical range ([`limits::WIND`] for the mean wind and
+    /// the gust, [`limits::TURBULENCE_W20`], [`limits::TURBULENCE_AIRSPEED`],
+    /// [`limits::TIME`] for the gust onset, [`limits::DURATION`] for its length) and
     /// `components` in 1..=1024. The error names the field and its value.
     pub fn validate(&self) -> Result<(), WindError> {
-        if self.mean_wind.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(
+        let within = |field: &'static str, value: String, v: f64, range, unit| {
+            limits::check(v, range, unit).map_err(|r| invalid(field, value, &r))
+        };
+        for x in self.mean_wind.iter() {
+            within(
                 "mean_wind",
                 fmt_vector(&self.mean_wind),
-                "must be finite (m/s)",
-            ));
+                *x,
+                &limits::WIND,
+                "m/s per component",
+            )?;
         }
-        if !(self.turbulence_w20.is_finite() && self.turbulence_w20 >= 0.0) {
-            return Err(invalid(
-                "turbulence_w20",
-                self.turbulence_w20.to_string(),
-                "must be finite and >= 0 (m/s, 0 = off)",
-            ));
-        }
-        if !(self.turbulence_airspeed.is_finite() && self.turbulence_airspeed >= 0.0) {
-            return Err(invalid(
-                "turbulence_airspeed",
-                self.turbulence_airspeed.to_string(),
-                "must be finite and >= 0 (m/s, values below 1 are used as 1)",
-            ));
-        }
+        let w20 = self.turbulence_w20;
+        within(
+            "turbulence_w20",
+            w20.to_string(),
+            w20,
+            &limits::TURBULENCE_W20,
+            "m/s (0 = off)",
+        )?;
+        let v = self.turbulence_airspeed;
+        within(
+            "turbulence_airspeed",
+            v.to_string(),
+            v,
+            &limits::TURBULENCE_AIRSPEED,
+            "m/s (values below 1 are used as 1)",
+        )?;
         if !(1..=1024).contains(&self.components) {
             return Err(invalid(
                 "components",
@@ -146,27 +157,25 @@ impl WindParams {
                 "must be in 1..=1024",
             ));
         }
-        if self.gust_amplitude.iter().any(|x| !x.is_finite()) {
-            return Err(invalid(
+        for x in self.gust_amplitude.iter() {
+            within(
                 "gust_amplitude",
                 fmt_vector(&self.gust_amplitude),
-                "must be finite (m/s)",
-            ));
+                *x,
+                &limits::WIND,
+                "m/s per component",
+            )?;
         }
-        if !self.gust_start.is_finite() {
-            return Err(invalid(
-                "gust_start",
-                self.gust_start.to_string(),
-                "must be finite (s)",
-            ));
-        }
-        if !(self.gust_duration.is_finite() && self.gust_duration >= 0.0) {
-            return Err(invalid(
-                "gust_duration",
-                self.gust_duration.to_string(),
-                "must be finite and >= 0 (s, 0 = off)",
-            ));
-        }
+        let t0 = self.gust_start;
+        within("gust_start", t0.to_string(), t0, &limits::TIME, "s")?;
+        let d = self.gust_duration;
+        within(
+            "gust_duration",
+            d.to_string(),
+            d,
+            &limits::DURATION,
+            "s (0 = off)",
+        )?;
         Ok(())
     }
 }

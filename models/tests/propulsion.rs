@@ -357,6 +357,32 @@ fn validate_names_the_bad_field() {
     let mut p = hh();
     p.rotor_positions[2].y = f64::INFINITY;
     assert_eq!(field(p), "rotor_positions");
+    // Finite but unphysical: a denormal top speed (the thrust model divides by its square),
+    // a motor faster than the 1 ms RK4 substep is stable for, a hub 1 km away.
+    assert_eq!(
+        field(PropulsionParams {
+            max_rotor_speed: 5e-324,
+            ..hh()
+        }),
+        "max_rotor_speed"
+    );
+    assert_eq!(
+        field(PropulsionParams {
+            time_constant: 1e-4,
+            ..hh()
+        }),
+        "time_constant"
+    );
+    assert_eq!(
+        field(PropulsionParams {
+            time_constant: *vtol_models::limits::MOTOR_TIME_CONSTANT.start(),
+            ..hh()
+        }),
+        "ok"
+    );
+    let mut p = hh();
+    p.rotor_positions[0].x = 1e3;
+    assert_eq!(field(p), "rotor_positions");
     // Centre of mass outside the rotor rectangle: collective would lower a rotor.
     let mut p = hh();
     for r in &mut p.rotor_positions {

@@ -364,9 +364,48 @@ fn validate_rejects_bad_inertia() {
             .unwrap_err(),
     );
     assert!(
-        msg.contains("-0.2") && msg.contains("positive definite"),
+        msg.contains("-0.2") && msg.contains("moments of inertia (diagonal) must be in [1e-9, "),
         "{msg}"
     );
+    // A negative principal moment from positive diagonal entries.
+    let (_, msg) = field_of(
+        params(Matrix3::new(0.1, 0.5, 0.0, 0.5, 0.2, 0.0, 0.0, 0.0, 0.3))
+            .validate()
+            .unwrap_err(),
+    );
+    assert!(msg.contains("positive definite"), "{msg}");
+}
+
+/// The ranges of `vtol_models::limits`, which the FMUs declare as min/max: the ends are
+/// accepted, just beyond them refused.
+#[test]
+fn validate_enforces_the_physical_ranges() {
+    use vtol_models::limits;
+    let ok = |p: RigidBodyParams| p.validate().is_ok();
+    for (m, accepted) in [(1e-3, true), (1e3, true), (0.99e-3, false), (1.01e3, false)] {
+        assert_eq!(
+            ok(RigidBodyParams { mass: m, ..asym() }),
+            accepted,
+            "mass {m}"
+        );
+    }
+    assert_eq!(*limits::MASS.start(), 1e-3);
+    let scaled = |k: f64| params(Matrix3::from_diagonal(&Vector3::new(0.15, 0.25, 0.4)) * k);
+    assert!(ok(scaled(1e4 / 0.4)));
+    assert!(!ok(scaled(1.01e4 / 0.4)));
+    assert!(!ok(scaled(0.99e-9 / 0.15)));
+    for (g, accepted) in [
+        (100.0, true),
+        (-100.0, true),
+        (100.5, false),
+        (1e308, false),
+    ] {
+        let p = RigidBodyParams {
+            gravity: Vector3::new(0.0, 0.0, g),
+            ..asym()
+        };
+        assert_eq!(ok(p), accepted, "gravity {g}");
+    }
 }
 
 #[test]

@@ -450,6 +450,23 @@ fn validate_names_field_and_value() {
             "turbulence_w20",
             "NaN",
         ),
+        // Finite but beyond any turbulence: σ² = (0.1 W20)² would overflow.
+        (
+            WindParams {
+                turbulence_w20: 1e308,
+                ..d()
+            },
+            "turbulence_w20",
+            "must be in [0, 50] m/s",
+        ),
+        (
+            WindParams {
+                gust_amplitude: Vector3::new(0.0, 0.0, -151.0),
+                ..d()
+            },
+            "gust_amplitude",
+            "must be in [-150, 150]",
+        ),
         (
             WindParams {
                 turbulence_airspeed: -3.0,

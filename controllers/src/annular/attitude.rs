@@ -55,7 +55,10 @@
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::{AnnularError, check_param, check_quat, check_scalar, check_vec3, invalid_parameter};
+use super::{
+    AnnularError, check_param, check_quat, check_range, check_scalar, check_vec3, invalid_parameter,
+};
+use vtol_models::limits::{self, Range};
 
 /// The factors of a tilt–twist decomposition (Appendix B).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -140,6 +143,12 @@ pub struct AttitudeParams {
 }
 
 impl AttitudeParams {
+    /// Range of `k_tilt` and `k_twist`, N·m (> 0; the white vehicle's design: 0.55 and 2.25).
+    pub const GAIN: Range = 1e-6..=1e4;
+    /// Range of a rate-damping frequency `K_D,ii / J_ii`, 1/s (> 0; the design: 6.4–19.2),
+    /// the form the `annular_attitude_control` unit takes `K_D` in.
+    pub const RATE_DAMPING: Range = 1e-6..=1e4;
+
     /// Gains from small-angle natural frequencies: a tilt `θ` about `i_B`/`j_B` has
     /// `q⃗_tilt ≈ q⃗ ≈ θ/2`, so `J θ̈ = −(k_tilt + k_ψ)/2 θ − K_D θ̇`; a twist `ψ` has
     /// `q⃗_tilt = 0`, `J_zz ψ̈ = −k_ψ/2 ψ − K_D ψ̇`. Hence `k_ψ = 2 J_zz ω_ψ²`,
@@ -186,10 +195,24 @@ impl AttitudeParams {
         Self::for_inertia(vehicle.inertia)
     }
 
-    /// Checks the gains and the inertia; the error names the field.
+    /// Checks the gains ([`Self::GAIN`]) and the inertia (entries in the ranges of
+    /// [`limits::INERTIA`] and [`limits::INERTIA_PRODUCT`], symmetric positive definite) and
+    /// `K_D` (symmetric positive definite); the error names the field.
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("k_tilt", self.k_tilt, true)?;
-        check_param("k_twist", self.k_twist, true)?;
+        check_range("k_tilt", self.k_tilt, &Self::GAIN)?;
+        check_range("k_twist", self.k_twist, &Self::GAIN)?;
+        for r in 0..3 {
+            for c in 0..3 {
+                let range = if r == c {
+                    &limits::INERTIA
+                } else {
+                    &limits::INERTIA_PRODUCT
+                };
+                limits::check(self.inertia[(r, c)], range, "kg·m²").map_err(|reason| {
+                    invalid_parameter("inertia", self.inertia.as_slice(), reason)
+                })?;
+            }
+        }
         spd("inertia", &self.inertia)?;
         spd("k_d", &self.k_d)
     }

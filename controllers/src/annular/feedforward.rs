@@ -32,7 +32,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use super::{AnnularError, check_dt, check_param, check_quat, invalid_parameter};
+use super::{AnnularError, check_dt, check_quat, check_range, invalid_parameter};
 
 /// Rates of the reference frame, body (`B^ref`) coordinates.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -89,8 +89,17 @@ impl FeedForwardShaping {
         }
     }
 
+    /// Range of `filter_time_constant`, s (0: no filter).
+    pub const FILTER_TIME_CONSTANT: vtol_models::limits::Range = 0.0..=10.0;
+
+    /// `filter_time_constant` in [`Self::FILTER_TIME_CONSTANT`], `max_angular_acceleration`
+    /// ≥ 0 (∞: none).
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("filter_time_constant", self.filter_time_constant, false)?;
+        check_range(
+            "filter_time_constant",
+            self.filter_time_constant,
+            &Self::FILTER_TIME_CONSTANT,
+        )?;
         if self.max_angular_acceleration.is_nan() || self.max_angular_acceleration < 0.0 {
             return Err(invalid_parameter(
                 "max_angular_acceleration",

@@ -44,7 +44,7 @@ use vtol_models::annular::propeller::rotor_coefficients;
 use vtol_models::annular::wing::wing_loads;
 
 use super::{
-    AnnularError, check_dt, check_param, check_quat, check_scalar, check_vec3, invalid_parameter,
+    AnnularError, check_dt, check_quat, check_range, check_scalar, check_vec3, invalid_parameter,
 };
 
 /// A first predictor step larger than this, relative to ‖Ω‖, is followed by a second
@@ -75,10 +75,20 @@ impl Default for InnerAllocationParams {
 }
 
 impl InnerAllocationParams {
+    /// Range of `tolerance`, a relative residual (> 0; default 1e-6).
+    pub const TOLERANCE: vtol_models::limits::Range = 1e-15..=1.0;
+    /// Range of `max_iterations`: at least one, and a bound on the work of a sample.
+    pub const MAX_ITERATIONS: std::ops::RangeInclusive<usize> = 1..=10_000;
+
+    /// `tolerance` in [`Self::TOLERANCE`], `max_iterations` in [`Self::MAX_ITERATIONS`].
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("tolerance", self.tolerance, true)?;
-        if self.max_iterations == 0 {
-            return Err(invalid_parameter("max_iterations", 0, "must be >= 1"));
+        check_range("tolerance", self.tolerance, &Self::TOLERANCE)?;
+        if !Self::MAX_ITERATIONS.contains(&self.max_iterations) {
+            return Err(invalid_parameter(
+                "max_iterations",
+                self.max_iterations,
+                "must be in 1..=10000",
+            ));
         }
         Ok(())
     }

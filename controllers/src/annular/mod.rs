@@ -161,6 +161,16 @@ pub(crate) fn check_dt(dt: f64) -> Result<(), AnnularError> {
     }
 }
 
+/// `Err(InvalidParameter)` unless `x` lies in `range` (so is finite): the range a parameter
+/// shares with the FMU that declares it.
+pub(crate) fn check_range(
+    name: &'static str,
+    x: f64,
+    range: &vtol_models::limits::Range,
+) -> Result<(), AnnularError> {
+    vtol_models::limits::check(x, range, "").map_err(|r| invalid_parameter(name, x, r))
+}
+
 /// `Err(InvalidParameter)` unless `x` is finite and > 0 (`strict`) or ≥ 0.
 pub(crate) fn check_param(name: &'static str, x: f64, strict: bool) -> Result<(), AnnularError> {
     let ok = x.is_finite() && if strict { x > 0.0 } else { x >= 0.0 };

@@ -31,7 +31,8 @@ use vtol_models::annular::motor::{steady_state_voltage, time_constant};
 use vtol_models::annular::params::AnnularParams;
 use vtol_models::annular::propeller::{hover_thrust_coefficient, rotor_coefficients};
 
-use super::{AnnularError, check_dt, check_param, check_quat, check_vec3, non_finite};
+use super::{AnnularError, check_dt, check_param, check_quat, check_range, check_vec3, non_finite};
+use vtol_models::limits::Range;
 
 /// Gains of (69).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -75,9 +76,16 @@ impl MotorGains {
         Self::design(vehicle, 100.0)
     }
 
+    /// Range of `kp`, V·s/rad (the white vehicle's design: 0.033).
+    pub const KP: Range = 0.0..=1e3;
+    /// Range of `ki`, V/rad (the design: 0.89; the `annular_motor_control` unit's
+    /// `kp / integral_time` with `integral_time` ≥ 1 µs).
+    pub const KI: Range = 0.0..=1e9;
+
+    /// `kp` in [`Self::KP`], `ki` in [`Self::KI`].
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("kp", self.kp, false)?;
-        check_param("ki", self.ki, false)
+        check_range("kp", self.kp, &Self::KP)?;
+        check_range("ki", self.ki, &Self::KI)
     }
 }
 

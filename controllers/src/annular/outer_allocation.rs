@@ -75,10 +75,11 @@ use nalgebra::{Matrix3, UnitQuaternion, Vector2, Vector3};
 use serde::{Deserialize, Serialize};
 use vtol_models::annular::params::{AnnularParams, WingFit};
 use vtol_models::annular::wing;
+use vtol_models::limits::{self, Range};
 
 use super::{
-    AnnularError, attitude_from_thrust_axis, check_dt, check_param, check_scalar, check_vec3,
-    invalid_parameter,
+    AnnularError, attitude_from_thrust_axis, check_dt, check_param, check_range, check_scalar,
+    check_vec3, invalid_parameter,
 };
 
 /// Widest piece of the α grid, rad (the grid is cut at every knot and then subdivided so
@@ -126,6 +127,15 @@ pub struct OuterAllocationParams {
 }
 
 impl OuterAllocationParams {
+    /// Range of `max_thrust`, N (> 0; Fig. 12: 25 N).
+    pub const MAX_THRUST: Range = 1e-3..=1e7;
+    /// Range of `tolerance`, N (> 0; default 1e-9).
+    pub const TOLERANCE: Range = 1e-15..=10.0;
+    /// Range of `knot_smoothing`, rad (0: the fits as printed; capped per knot anyway).
+    pub const KNOT_SMOOTHING: Range = 0.0..=std::f64::consts::FRAC_PI_2;
+    /// Range of `max_iterations`: at least one, and a bound on the work of a sample.
+    pub const MAX_ITERATIONS: std::ops::RangeInclusive<usize> = 1..=10_000;
+
     /// From a vehicle of `vtol_models::annular`, with `max_thrust` 25 N (Fig. 12), tolerance
     /// 1e-9 N, 60 iterations, `min_airspeed` 1e-6 m/s.
     pub fn from_vehicle(p: &AnnularParams) -> Self {
@@ -145,22 +155,28 @@ impl OuterAllocationParams {
 
     /// Checks every field; the error names it.
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("mass", self.mass, true)?;
-        if !self.gravity.iter().all(|x| x.is_finite()) {
-            return Err(invalid_parameter(
-                "gravity",
-                [self.gravity.x, self.gravity.y, self.gravity.z],
-                "must be finite",
-            ));
+        check_range("mass", self.mass, &limits::MASS)?;
+        for g in self.gravity.iter() {
+            limits::check(*g, &limits::GRAVITY, "m/s² per component").map_err(|r| {
+                invalid_parameter(
+                    "gravity",
+                    [self.gravity.x, self.gravity.y, self.gravity.z],
+                    r,
+                )
+            })?;
         }
-        check_param("air_density", self.air_density, true)?;
-        check_param("wing_area", self.wing_area, true)?;
-        check_param("max_thrust", self.max_thrust, true)?;
-        check_param("tolerance", self.tolerance, true)?;
+        check_range("air_density", self.air_density, &limits::AIR_DENSITY)?;
+        check_range("wing_area", self.wing_area, &limits::AREA)?;
+        check_range("max_thrust", self.max_thrust, &Self::MAX_THRUST)?;
+        check_range("tolerance", self.tolerance, &Self::TOLERANCE)?;
         check_param("min_airspeed", self.min_airspeed, true)?;
-        check_param("knot_smoothing", self.knot_smoothing, false)?;
-        if self.max_iterations == 0 {
-            return Err(invalid_parameter("max_iterations", 0, "must be >= 1"));
+        check_range("knot_smoothing", self.knot_smoothing, &Self::KNOT_SMOOTHING)?;
+        if !Self::MAX_ITERATIONS.contains(&self.max_iterations) {
+            return Err(invalid_parameter(
+                "max_iterations",
+                self.max_iterations,
+                "must be in 1..=10000",
+            ));
         }
         self.wing
             .validate()

@@ -18,7 +18,8 @@
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::{AnnularError, check_dt, check_param, check_vec3};
+use super::{AnnularError, check_dt, check_param, check_range, check_vec3};
+use vtol_models::limits::Range;
 
 /// Gains and limits of (36).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -36,6 +37,14 @@ pub struct PositionParams {
 }
 
 impl PositionParams {
+    /// Range of `kp`, 1/s² (the `annular_position_control` unit's `kp_frequency` ≤ 1000 1/s,
+    /// squared).
+    pub const KP: Range = 0.0..=1e6;
+    /// Range of `ki`, 1/s³ (`ki_frequency` ≤ 1000 1/s, cubed).
+    pub const KI: Range = 0.0..=1e9;
+    /// Range of `kd`, 1/s.
+    pub const KD: Range = 0.0..=1e3;
+
     /// Triple closed-loop pole at `−bandwidth` for the double integrator `p̈ = a_cmd`:
     /// `(s + ω)³ = s³ + 3ω s² + 3ω² s + ω³`, i.e. `k_pd = 3ω`, `k_pp = 3ω²`, `k_pi = ω³`.
     /// Integral limit 2 m·s, feedback limited to 1 g.
@@ -55,9 +64,9 @@ impl PositionParams {
 
     /// Checks every field; the error names it.
     pub fn validate(&self) -> Result<(), AnnularError> {
-        check_param("kp", self.kp, false)?;
-        check_param("ki", self.ki, false)?;
-        check_param("kd", self.kd, false)?;
+        check_range("kp", self.kp, &Self::KP)?;
+        check_range("ki", self.ki, &Self::KI)?;
+        check_range("kd", self.kd, &Self::KD)?;
         check_param("integral_limit", self.integral_limit, false)?;
         if self.max_feedback_accel.is_nan() || self.max_feedback_accel <= 0.0 {
             return Err(super::invalid_parameter(

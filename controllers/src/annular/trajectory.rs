@@ -34,7 +34,8 @@ use std::f64::consts::{PI, TAU};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 
-use super::{AnnularError, check_param, check_scalar, check_vec3, invalid_parameter};
+use super::{AnnularError, check_param, check_range, check_scalar, check_vec3, invalid_parameter};
+use vtol_models::limits::Range;
 
 /// Position and its first five derivatives at one instant (world NED for 3-D moves).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -92,10 +93,21 @@ impl MotionLimits {
         }
     }
 
+    /// Range of `velocity`, m/s (> 0).
+    pub const VELOCITY: Range = 1e-3..=1e4;
+    /// Range of `acceleration`, m/s² (> 0).
+    pub const ACCELERATION: Range = 1e-3..=1e4;
+    /// Range of `jerk`, m/s³ (> 0).
+    pub const JERK: Range = 1e-3..=1e6;
+
     fn validate(&self) -> Result<(), AnnularError> {
-        check_param("limits.velocity", self.velocity, true)?;
-        check_param("limits.acceleration", self.acceleration, true)?;
-        check_param("limits.jerk", self.jerk, true)
+        check_range("limits.velocity", self.velocity, &Self::VELOCITY)?;
+        check_range(
+            "limits.acceleration",
+            self.acceleration,
+            &Self::ACCELERATION,
+        )?;
+        check_range("limits.jerk", self.jerk, &Self::JERK)
     }
 }
 
@@ -503,6 +515,11 @@ pub struct CircleTrajectory {
 }
 
 impl CircleTrajectory {
+    /// Range of `radius`, m (> 0).
+    pub const RADIUS: Range = 1e-3..=1e6;
+    /// Range of `laps` (> 0; the `harmonic_jerk_trajectory` unit's 0 means "no circle").
+    pub const LAPS: Range = f64::MIN_POSITIVE..=1e4;
+
     /// `laps` laps (arc length `2π R laps`) of radius `radius` about `center`, starting at
     /// rest at `center + (R, 0, 0)` at `start_time`.
     pub fn new(
@@ -513,8 +530,8 @@ impl CircleTrajectory {
         limits: &MotionLimits,
     ) -> Result<Self, AnnularError> {
         check_vec3("center", &center)?;
-        check_param("radius", radius, true)?;
-        check_param("laps", laps, true)?;
+        check_range("radius", radius, &Self::RADIUS)?;
+        check_range("laps", laps, &Self::LAPS)?;
         check_scalar("start_time", start_time)?;
         let profile = HarmonicJerkProfile::from_limits(TAU * radius * laps, limits)?;
         Ok(Self {

@@ -23,6 +23,7 @@ use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
 use super::params::{AnnularParams, ParamError, invalid};
+use crate::limits;
 
 /// SplitMix64 finaliser (Steele, Lea & Flood 2014): a bijective 64-bit mix.
 #[inline]
@@ -59,25 +60,16 @@ pub struct ColoredNoise {
 }
 
 impl ColoredNoise {
-    /// A process with time constant `tau` (s, finite, > 0) and stationary standard deviation
-    /// `std` (finite, ≥ 0), its draws seeded by `seed`. When `enabled` is false the value is
+    /// A process with time constant `tau` (s, in [`limits::TIME_CONSTANT`]) and stationary
+    /// standard deviation `std` (in [`limits::COEFFICIENT_NOISE_STD`]), its draws seeded by
+    /// `seed`. When `enabled` is false the value is
     /// exactly 0 forever. The initial value is a draw from the stationary distribution
     /// N(0, σ²).
     pub fn new(tau: f64, std: f64, seed: u64, enabled: bool) -> Result<Self, ParamError> {
-        if !(tau.is_finite() && tau > 0.0) {
-            return Err(invalid(
-                "wing_noise_time_constant",
-                tau.to_string(),
-                "must be finite and > 0 (s)",
-            ));
-        }
-        if !(std.is_finite() && std >= 0.0) {
-            return Err(invalid(
-                "wing_noise_std",
-                std.to_string(),
-                "must be finite and ≥ 0",
-            ));
-        }
+        limits::check(tau, &limits::TIME_CONSTANT, "s")
+            .map_err(|r| invalid("wing_noise_time_constant", tau.to_string(), r))?;
+        limits::check(std, &limits::COEFFICIENT_NOISE_STD, "")
+            .map_err(|r| invalid("wing_noise_std", std.to_string(), r))?;
         let value = if enabled {
             std * standard_normal(seed, 0)
         } else {

@@ -16,6 +16,7 @@ use std::f64::consts::{FRAC_1_SQRT_2, FRAC_PI_2, PI};
 use nalgebra::{Matrix3, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::limits;
 use crate::rigid_body::{RigidBodyError, RigidBodyParams};
 
 const DEG: f64 = PI / 180.0;
@@ -40,24 +41,14 @@ pub(crate) fn invalid(field: &'static str, value: String, reason: impl Into<Stri
     }
 }
 
-fn positive(field: &'static str, v: f64, unit: &str) -> Result<(), ParamError> {
-    if v.is_finite() && v > 0.0 {
-        Ok(())
-    } else {
-        Err(invalid(
-            field,
-            v.to_string(),
-            format!("must be finite and > 0 ({unit})"),
-        ))
-    }
-}
-
-fn finite(field: &'static str, v: f64) -> Result<(), ParamError> {
-    if v.is_finite() {
-        Ok(())
-    } else {
-        Err(invalid(field, v.to_string(), "must be finite"))
-    }
+/// `v` in its physical range `range` (so finite); the error names `field`.
+fn within(
+    field: &'static str,
+    v: f64,
+    range: &limits::Range,
+    unit: &str,
+) -> Result<(), ParamError> {
+    limits::check(v, range, unit).map_err(|r| invalid(field, v.to_string(), r))
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -240,50 +231,36 @@ impl WingFit {
         }
     }
 
-    /// Checks every constant is finite and the knots are ordered
-    /// `0 < α_{l,0} < α_{l,1} < π/2` and `0 < α_{d,0} < π/2`, so that the pieces of
-    /// eq. (19)–(20) tile `[0, π]`. Continuity is not required: [`coefficients`] evaluates the
-    /// pieces as given (use [`reconciled`](Self::reconciled) for a continuous fit).
+    /// Checks every slope and offset is in [`limits::COEFFICIENT`] and the knots are in
+    /// [`limits::KNOT_ANGLE`] with `α_{l,0} < α_{l,1}`, so that the pieces of eq. (19)–(20)
+    /// tile `[0, π]`. Continuity is not required: [`coefficients`] evaluates the pieces as
+    /// given (use [`reconciled`](Self::reconciled) for a continuous fit).
     ///
     /// [`coefficients`]: super::wing::coefficients
     pub fn validate(&self) -> Result<(), ParamError> {
-        let fields: [(&'static str, f64); 13] = [
-            ("wing.cl_slope_0", self.cl_slope_0),
-            ("wing.cl_slope_1", self.cl_slope_1),
-            ("wing.cl_slope_2", self.cl_slope_2),
-            ("wing.cl_offset_1", self.cl_offset_1),
-            ("wing.cl_offset_2", self.cl_offset_2),
-            ("wing.alpha_l0", self.alpha_l0),
-            ("wing.alpha_l1", self.alpha_l1),
-            ("wing.cd_slope_0", self.cd_slope_0),
-            ("wing.cd_slope_1", self.cd_slope_1),
-            ("wing.cd_offset_0", self.cd_offset_0),
-            ("wing.cd_offset_1", self.cd_offset_1),
-            ("wing.alpha_d0", self.alpha_d0),
-            ("wing.cp_amplitude", self.cp_amplitude),
+        let coefficients: [(&'static str, f64, &str); 10] = [
+            ("wing.cl_slope_0", self.cl_slope_0, "1/rad"),
+            ("wing.cl_slope_1", self.cl_slope_1, "1/rad"),
+            ("wing.cl_slope_2", self.cl_slope_2, "1/rad"),
+            ("wing.cl_offset_1", self.cl_offset_1, ""),
+            ("wing.cl_offset_2", self.cl_offset_2, ""),
+            ("wing.cd_slope_0", self.cd_slope_0, "1/rad"),
+            ("wing.cd_slope_1", self.cd_slope_1, "1/rad"),
+            ("wing.cd_offset_0", self.cd_offset_0, ""),
+            ("wing.cd_offset_1", self.cd_offset_1, ""),
+            ("wing.cp_amplitude", self.cp_amplitude, ""),
         ];
-        for (f, v) in fields {
-            finite(f, v)?;
+        for (f, v, unit) in coefficients {
+            within(f, v, &limits::COEFFICIENT, unit)?;
         }
-        if !(self.alpha_l0 > 0.0 && self.alpha_l0 < self.alpha_l1) {
+        within("wing.alpha_l0", self.alpha_l0, &limits::KNOT_ANGLE, "rad")?;
+        within("wing.alpha_l1", self.alpha_l1, &limits::KNOT_ANGLE, "rad")?;
+        within("wing.alpha_d0", self.alpha_d0, &limits::KNOT_ANGLE, "rad")?;
+        if self.alpha_l0 >= self.alpha_l1 {
             return Err(invalid(
                 "wing.alpha_l0",
                 self.alpha_l0.to_string(),
-                format!("must satisfy 0 < alpha_l0 < alpha_l1 = {}", self.alpha_l1),
-            ));
-        }
-        if self.alpha_l1 >= FRAC_PI_2 {
-            return Err(invalid(
-                "wing.alpha_l1",
-                self.alpha_l1.to_string(),
-                "must be < π/2 (eq. (19) mirrors the pieces about π/2)",
-            ));
-        }
-        if !(self.alpha_d0 > 0.0 && self.alpha_d0 < FRAC_PI_2) {
-            return Err(invalid(
-                "wing.alpha_d0",
-                self.alpha_d0.to_string(),
-                "must satisfy 0 < alpha_d0 < π/2 (eq. (20))",
+                format!("must be < alpha_l1 = {}", self.alpha_l1),
             ));
         }
         Ok(())
@@ -349,16 +326,15 @@ impl PropellerCoefficients {
         }
     }
 
-    /// Checks every constant is finite and `c_{PT,0}`, `c_{PQ,0}` > 0 (the hover model must
-    /// give thrust and a drag torque that opposes the rotation).
+    /// Checks every constant is in [`limits::ROTOR_COEFFICIENT`], and `c_{PT,0}`, `c_{PQ,0}`
+    /// in [`limits::STATIC_ROTOR_COEFFICIENT`] (> 0: the hover model must give thrust and a
+    /// drag torque that opposes the rotation).
     pub fn validate(&self) -> Result<(), ParamError> {
-        let fields: [(&'static str, f64); 12] = [
-            ("propeller.thrust_0", self.thrust_0),
+        let fields: [(&'static str, f64); 10] = [
             ("propeller.thrust_lambda", self.thrust_lambda),
             ("propeller.thrust_mu2", self.thrust_mu2),
             ("propeller.thrust_lambda2", self.thrust_lambda2),
             ("propeller.h_force_mu", self.h_force_mu),
-            ("propeller.torque_0", self.torque_0),
             ("propeller.torque_lambda", self.torque_lambda),
             ("propeller.torque_mu2", self.torque_mu2),
             ("propeller.torque_lambda2", self.torque_lambda2),
@@ -367,10 +343,11 @@ impl PropellerCoefficients {
             ("propeller.pitch_lambda_mu", self.pitch_lambda_mu),
         ];
         for (f, v) in fields {
-            finite(f, v)?;
+            within(f, v, &limits::ROTOR_COEFFICIENT, "")?;
         }
-        positive("propeller.thrust_0", self.thrust_0, "dimensionless")?;
-        positive("propeller.torque_0", self.torque_0, "dimensionless")?;
+        let statics = &limits::STATIC_ROTOR_COEFFICIENT;
+        within("propeller.thrust_0", self.thrust_0, statics, "")?;
+        within("propeller.torque_0", self.torque_0, statics, "")?;
         Ok(())
     }
 }
@@ -609,10 +586,12 @@ impl AnnularParams {
     }
 
     /// Checks the parameters: mass, inertia and gravity as [`RigidBodyParams::validate`];
-    /// `air_density`, `diameter`, `chord`, `wing_area`, `wing_noise_time_constant`,
-    /// `rotor_inertia`, `prop_radius`, `motor_constant`, `motor_resistance`, `supply_voltage`
-    /// finite and > 0; `wing_noise_std` finite and ≥ 0; rotor positions finite; spins ±1; the
-    /// wing fit and propeller constants as their own `validate`. The error names the field.
+    /// every other field in its range of [`limits`]: `air_density`; `diameter`, `chord` and
+    /// `prop_radius` ([`limits::LENGTH`]); `wing_area`; `wing_noise_time_constant`
+    /// ([`limits::TIME_CONSTANT`]) and `wing_noise_std` ([`limits::COEFFICIENT_NOISE_STD`]);
+    /// rotor positions ([`limits::OFFSET`]); `rotor_inertia`, `motor_constant`,
+    /// `motor_resistance`, `supply_voltage`; spins ±1; the wing fit and propeller constants as
+    /// their own `validate`. The error names the field.
     pub fn validate(&self) -> Result<(), ParamError> {
         RigidBodyParams {
             mass: self.mass,
@@ -627,30 +606,35 @@ impl AnnularParams {
                 reason,
             } => invalid(field, value, reason),
         })?;
-        positive("air_density", self.air_density, "kg/m³")?;
-        positive("diameter", self.diameter, "m")?;
-        positive("chord", self.chord, "m")?;
-        positive("wing_area", self.wing_area, "m²")?;
-        positive(
+        within(
+            "air_density",
+            self.air_density,
+            &limits::AIR_DENSITY,
+            "kg/m³",
+        )?;
+        within("diameter", self.diameter, &limits::LENGTH, "m")?;
+        within("chord", self.chord, &limits::LENGTH, "m")?;
+        within("wing_area", self.wing_area, &limits::AREA, "m²")?;
+        within(
             "wing_noise_time_constant",
             self.wing_noise_time_constant,
+            &limits::TIME_CONSTANT,
             "s",
         )?;
-        if !(self.wing_noise_std.is_finite() && self.wing_noise_std >= 0.0) {
-            return Err(invalid(
-                "wing_noise_std",
-                self.wing_noise_std.to_string(),
-                "must be finite and ≥ 0",
-            ));
-        }
-        for r in &self.rotor_position {
-            if r.iter().any(|c| !c.is_finite()) {
-                return Err(invalid(
+        within(
+            "wing_noise_std",
+            self.wing_noise_std,
+            &limits::COEFFICIENT_NOISE_STD,
+            "",
+        )?;
+        for c in self.rotor_position.iter().flat_map(|r| r.iter()) {
+            limits::check(*c, &limits::OFFSET, "m per component").map_err(|r| {
+                invalid(
                     "rotor_position",
                     format!("{:?}", self.rotor_position.map(|r| [r.x, r.y, r.z])),
-                    "must be finite (m)",
-                ));
-            }
+                    r,
+                )
+            })?;
         }
         if self.rotor_spin.iter().any(|&s| s != 1.0 && s != -1.0) {
             return Err(invalid(
@@ -659,11 +643,31 @@ impl AnnularParams {
                 "each entry must be +1 or -1",
             ));
         }
-        positive("rotor_inertia", self.rotor_inertia, "kg·m²")?;
-        positive("prop_radius", self.prop_radius, "m")?;
-        positive("motor_constant", self.motor_constant, "N·m/A")?;
-        positive("motor_resistance", self.motor_resistance, "Ω")?;
-        positive("supply_voltage", self.supply_voltage, "V")?;
+        within(
+            "rotor_inertia",
+            self.rotor_inertia,
+            &limits::ROTOR_INERTIA,
+            "kg·m²",
+        )?;
+        within("prop_radius", self.prop_radius, &limits::LENGTH, "m")?;
+        within(
+            "motor_constant",
+            self.motor_constant,
+            &limits::MOTOR_CONSTANT,
+            "N·m/A",
+        )?;
+        within(
+            "motor_resistance",
+            self.motor_resistance,
+            &limits::MOTOR_RESISTANCE,
+            "Ω",
+        )?;
+        within(
+            "supply_voltage",
+            self.supply_voltage,
+            &limits::SUPPLY_VOLTAGE,
+            "V",
+        )?;
         self.wing.validate()?;
         self.propeller.validate()?;
         Ok(())

@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::spline;
 use super::{AeroError, Coefficients, Longitudinal};
+use crate::limits;
 
 /// The column names of a coefficient CSV, in order.
 pub const CSV_HEADER: [&str; 8] = ["alpha_deg", "beta_deg", "CL", "CD", "CY", "Cl", "Cm", "Cn"];
@@ -276,8 +277,17 @@ impl AeroTable {
     /// The raw grid (degrees and coefficients) this table was built from.
     /// The table with C_L and C_D multiplied by `lift` and `drag` (every grid value, so the
     /// spline scales exactly): the model mismatch of the nominal profile, ARCHITECTURE.md §10
-    /// (C_L +10 %, C_D +15 %).
+    /// (C_L +10 %, C_D +15 %). Both factors in [`limits::COEFFICIENT_SCALE`].
     pub fn scaled(&self, lift: f64, drag: f64) -> Result<Self, AeroError> {
+        for (name, value) in [("lift_scale", lift), ("drag_scale", drag)] {
+            limits::check(value, &limits::COEFFICIENT_SCALE, "").map_err(|reason| {
+                AeroError::Parameter {
+                    name,
+                    value,
+                    reason,
+                }
+            })?;
+        }
         let mut data = self.data.clone();
         for c in &mut data.coefficients {
             c[0] *= lift;
