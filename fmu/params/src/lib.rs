@@ -4,15 +4,30 @@
 //! A plain library (no `fmi2*` symbols): each block declares its variables from a base value
 //! reference and reads them back into the model type.
 
+use fmu_export::model::Builder;
 use fmu_export::{Error, ModelInfo, Setup, Values, Vr, real, string};
 use nalgebra::{Matrix3, Vector3};
 use vtol_controllers::trajectory::{Trajectory, TrajectoryError};
 use vtol_models::honghu;
+use vtol_models::limits::{self, Range};
 use vtol_models::propulsion::PropulsionParams;
 use vtol_models::rigid_body::RigidBodyParams;
 use vtol_models::tailsitter_aero::{AeroError, AeroParams, AeroTable, TailsitterAero};
 
 const NED: &[&str] = &["north", "east", "down"];
+
+/// Declares a variable's physical range: `min`/`max` in modelDescription.xml, which the export
+/// layer checks at every set, from a range of `vtol_models::limits` (the one the model's own
+/// validation accepts) or of a controller.
+pub trait Ranged {
+    fn range(self, range: &Range) -> Self;
+}
+
+impl Ranged for Builder {
+    fn range(self, range: &Range) -> Self {
+        self.min(*range.start()).max(*range.end())
+    }
+}
 
 /// Largest file a unit reads (a coefficient table, a trajectory), bytes. The shipped ones are
 /// ≤ 200 kB and a 1° × 1° table over the whole envelope ~6 MB; the bound keeps a wrong path
@@ -68,10 +83,10 @@ pub mod rigid_body {
     use super::*;
 
     pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
-        info.var(real("mass", base, "kg").parameter().start(honghu::MASS).min(1e-6).describe("Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)"))
-            .var(real("inertia", base + 1, "kg.m2").parameter().starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ]).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia, body frame (estimated from the geometry, models/src/honghu.rs)"))
-            .var(real("inertia_products", base + 4, "kg.m2").parameter().vector(3).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]])"))
-            .var(real("gravity", base + 7, "m/s2").parameter().starts(&[0.0, 0.0, honghu::GRAVITY]).components(NED).describe("Gravity vector g, world NED"))
+        info.var(real("mass", base, "kg").parameter().start(honghu::MASS).range(&limits::MASS).describe("Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)"))
+            .var(real("inertia", base + 1, "kg.m2").parameter().starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia, body frame (estimated from the geometry, models/src/honghu.rs)"))
+            .var(real("inertia_products", base + 4, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]; J must be positive definite)"))
+            .var(real("gravity", base + 7, "m/s2").parameter().starts(&[0.0, 0.0, honghu::GRAVITY]).range(&limits::GRAVITY).components(NED).describe("Gravity vector g, world NED"))
     }
 
     /// The validated parameters; an error names the offending one.
@@ -97,15 +112,15 @@ pub mod aero {
 
     pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
         let p = AeroParams::honghu();
-        info.var(real("air_density", base, "kg/m3").parameter().start(p.air_density).min(0.0).describe("Air density rho (ISA sea level 1.225)"))
-            .var(real("wing_area", base + 1, "m2").parameter().start(p.wing_area).min(0.0).describe("Reference (wing) area S"))
-            .var(real("mean_chord", base + 2, "m").parameter().start(p.mean_chord).min(0.0).describe("Mean aerodynamic chord c (pitch reference length)"))
-            .var(real("span", base + 3, "m").parameter().start(p.span).min(0.0).describe("Wing span b (roll and yaw reference length)"))
-            .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).describe("Roll damping derivative C_lp (per unit p b / 2V)"))
-            .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).describe("Pitch damping derivative C_mq (per unit q c / 2V)"))
-            .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).describe("Yaw damping derivative C_nr (per unit r b / 2V)"))
-            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)"))
-            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)"))
+        info.var(real("air_density", base, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225)"))
+            .var(real("wing_area", base + 1, "m2").parameter().start(p.wing_area).range(&limits::AREA).describe("Reference (wing) area S"))
+            .var(real("mean_chord", base + 2, "m").parameter().start(p.mean_chord).range(&limits::LENGTH).describe("Mean aerodynamic chord c (pitch reference length)"))
+            .var(real("span", base + 3, "m").parameter().start(p.span).range(&limits::LENGTH).describe("Wing span b (roll and yaw reference length)"))
+            .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).range(&limits::DAMPING_DERIVATIVE).describe("Roll damping derivative C_lp (per unit p b / 2V), <= 0"))
+            .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).range(&limits::DAMPING_DERIVATIVE).describe("Pitch damping derivative C_mq (per unit q c / 2V), <= 0"))
+            .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).range(&limits::DAMPING_DERIVATIVE).describe("Yaw damping derivative C_nr (per unit r b / 2V), <= 0"))
+            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)"))
+            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)"))
             .var(string("coefficient_table", base + 10, DEFAULT_TABLE).describe("Coefficient table CSV (alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn): a file in resources/, an absolute path or a file:// URI"))
             .resource(DEFAULT_TABLE, vtol_models::tailsitter_aero::HONGHU_TABLE_CSV.as_bytes())
     }
@@ -268,14 +283,14 @@ pub mod propulsion {
             real("time_constant", base, "s")
                 .parameter()
                 .start(p.time_constant)
-                .min(1e-6)
-                .describe("Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms)"),
+                .range(&limits::MOTOR_TIME_CONSTANT)
+                .describe("Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms); at least 1 ms, the Co-Simulation substep, for which RK4 is stable"),
         )
         .var(
             real("max_rotor_speed", base + 1, "rad/s")
                 .parameter()
                 .start(p.max_rotor_speed)
-                .min(0.0)
+                .range(&limits::MAX_ROTOR_SPEED)
                 .display_unit("rpm")
                 .describe("Rotor speed at full throttle (steady state): thrust = T_max throttle"),
         )
@@ -283,14 +298,14 @@ pub mod propulsion {
             real("thrust_coefficient", base + 2, "N.s2")
                 .parameter()
                 .start(p.thrust_coefficient)
-                .min(0.0)
+                .range(&limits::THRUST_COEFFICIENT)
                 .describe("k_f in T = k_f w^2 (APC 13x10 static data), N s^2/rad^2"),
         )
         .var(
             real("torque_coefficient", base + 3, "N.m.s2")
                 .parameter()
                 .start(p.torque_coefficient)
-                .min(0.0)
+                .range(&limits::TORQUE_COEFFICIENT)
                 .describe("k_m in Q = k_m w^2 (APC 13x10 static data), N m s^2/rad^2"),
         )
         .var(
@@ -298,6 +313,7 @@ pub mod propulsion {
                 .parameter()
                 .matrix(4, 3)
                 .starts(&positions)
+                .range(&limits::OFFSET)
                 .components(&["x", "y", "z"])
                 .describe("Rotor hub positions from the centre of mass, body FRD (row = rotor)"),
         )
@@ -305,6 +321,8 @@ pub mod propulsion {
             real("spin", base + 16, "1")
                 .parameter()
                 .starts(&p.spin)
+                .min(-1.0)
+                .max(1.0)
                 .describe("Sign of each rotor's reaction torque along x_b (+1 or -1)"),
         )
     }

@@ -42,10 +42,12 @@ use fmu_export::{
 };
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::annular::AnnularError;
 use vtol_controllers::annular::attitude::{AttitudeController, AttitudeInputs, AttitudeParams};
 use vtol_controllers::annular::hover_attitude;
 use vtol_models::annular::AnnularParams;
+use vtol_models::limits;
 
 pub const ATTITUDE_CMD: Vr = 0;
 pub const ANGULAR_VELOCITY_REF: Vr = 4;
@@ -86,10 +88,12 @@ pub fn attitude_params(v: &Values) -> Result<AttitudeParams, Error> {
     let pr = v.array::<3>(INERTIA_PRODUCTS);
     let d = v.array::<3>(RATE_DAMPING);
     for (i, x) in d.iter().enumerate() {
-        if !(x.is_finite() && *x > 0.0) {
+        if !AttitudeParams::RATE_DAMPING.contains(x) {
             return Err(Error::new(format!(
-                "parameter 'rate_damping[{}]' = {x}: must be finite and > 0 (1/s)",
-                i + 1
+                "parameter 'rate_damping[{}]' = {x}: must be in [{}, {}] (1/s)",
+                i + 1,
+                AttitudeParams::RATE_DAMPING.start(),
+                AttitudeParams::RATE_DAMPING.end()
             )));
         }
     }
@@ -142,23 +146,23 @@ impl Unit for AttitudeControl {
             "annular_attitude_control",
             "Annular-wing tilt-prioritized attitude control (Gill & D'Andrea 2020, eq. (48), Appendix B tilt-twist decomposition); sampled, body k_B = thrust axis",
         )
-        .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&hover).components(WXYZ).describe("Commanded attitude R_B^cmd (from annular_position_control), quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
-        .var(real("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").input().vector(3).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref"))
-        .var(real("angular_acceleration_ref", ANGULAR_ACCELERATION_REF, "rad/s2").input().vector(3).components(XYZ).describe("Feed-forward angular acceleration in the reference body frame B_ref"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&hover).components(WXYZ).describe("Estimated attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).components(XYZ).describe("Estimated body rate omega_B/I, body frame"))
-        .var(real("attitude_ref", ATTITUDE_REF, "1").input().starts(&hover).components(WXYZ).describe("Reference attitude R_B^ref (from annular_position_control), quaternion (w, x, y, z): rotates the reference rates into the body frame; zero means attitude_cmd (with a warning)"))
+        .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Commanded attitude R_B^cmd (from annular_position_control), quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
+        .var(real("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref"))
+        .var(real("angular_acceleration_ref", ANGULAR_ACCELERATION_REF, "rad/s2").input().vector(3).range(&limits::ANGULAR_ACCELERATION).components(XYZ).describe("Feed-forward angular acceleration in the reference body frame B_ref"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Estimated attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Estimated body rate omega_B/I, body frame"))
+        .var(real("attitude_ref", ATTITUDE_REF, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Reference attitude R_B^ref (from annular_position_control), quaternion (w, x, y, z): rotates the reference rates into the body frame; zero means attitude_cmd (with a warning)"))
         .var(out("torque_cmd", TORQUE_CMD, "N.m").vector(3).components(XYZ).describe("Commanded body torque tau^cmd of eq. (48), body frame"))
         .var(out("tilt_error", TILT_ERROR, "rad").display_unit("deg").describe("Tilt angle of the error q_B^Bcmd (angle between the actual and commanded thrust axes), Appendix B"))
         .var(out("twist_error", TWIST_ERROR, "rad").display_unit("deg").describe("Signed twist angle of the error about k_B, Appendix B"))
         .var(out("lyapunov", LYAPUNOV, "N.m").describe("Lyapunov function V of (A19), an energy (J = N.m)"))
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 ok; 1 the law failed (a non-unit or overflowing input): torque held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (500 Hz); must be > 0"))
-        .var(real("inertia", INERTIA, "kg.m2").parameter().starts(&[p.inertia[(0, 0)], p.inertia[(1, 1)], p.inertia[(2, 2)]]).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia J of the feed-forward (white vehicle, estimated)"))
-        .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().vector(3).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J symmetric positive definite)"))
-        .var(real("k_tilt", K_TILT, "N.m").parameter().start(p.k_tilt).describe("Tilt gain k_p,tilt of (48); must be > 0"))
-        .var(real("k_twist", K_TWIST, "N.m").parameter().start(p.k_twist).describe("Twist gain k_p,psi of (48); must be > 0"))
-        .var(real("rate_damping", RATE_DAMPING, "1/s").parameter().starts(&d).components(XYZ).describe("Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta omega: tilt 12 rad/s, twist 4 rad/s, zeta 0.8); must be > 0"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz); must be > 0"))
+        .var(real("inertia", INERTIA, "kg.m2").parameter().starts(&[p.inertia[(0, 0)], p.inertia[(1, 1)], p.inertia[(2, 2)]]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia J of the feed-forward (white vehicle, estimated)"))
+        .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J symmetric positive definite)"))
+        .var(real("k_tilt", K_TILT, "N.m").parameter().start(p.k_tilt).range(&AttitudeParams::GAIN).describe("Tilt gain k_p,tilt of (48); must be > 0"))
+        .var(real("k_twist", K_TWIST, "N.m").parameter().start(p.k_twist).range(&AttitudeParams::GAIN).describe("Twist gain k_p,psi of (48); must be > 0"))
+        .var(real("rate_damping", RATE_DAMPING, "1/s").parameter().starts(&d).range(&AttitudeParams::RATE_DAMPING).components(XYZ).describe("Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta omega: tilt 12 rad/s, twist 4 rad/s, zeta 0.8); must be > 0"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {

@@ -51,10 +51,12 @@ use fmu_export::{
 };
 use nalgebra::{Matrix3, Quaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_models::annular::{
     self, AnnularInput, AnnularParams, AnnularState, hover_thrust_coefficient, rotor_coefficients,
-    steady_state_voltage,
+    steady_state_voltage, time_constant,
 };
+use vtol_models::limits;
 
 pub const MOTOR_VOLTAGE: Vr = 0;
 pub const FORCE: Vr = 4;
@@ -101,6 +103,30 @@ pub fn hover_trim(p: &AnnularParams) -> (f64, f64, f64) {
     (w, u, q)
 }
 
+/// Shortest motor speed time constant the unit integrates, s: the Co-Simulation RK4 substep
+/// (1 ms) is stable for h/τ ≤ 2.78, and the time constant falls below its hover value at
+/// higher speeds (the propeller's drag slope grows with Ω), so the hover value must be ≥ h.
+pub const MIN_MOTOR_TIME_CONSTANT: f64 = 1e-3;
+
+/// Eq. (9) linearised at hover has the time constant `J_P / (K_m²/R_m + dQ/dΩ)`; each of
+/// `rotor_inertia`, `motor_constant`, `motor_resistance` may be in range while together they
+/// make the rotor too stiff for the fixed substeps, which then diverge.
+fn check_motor_stiffness(p: &AnnularParams) -> Result<(), Error> {
+    // Hover under |g| (gravity may point anywhere).
+    let w_h = (p.mass * p.gravity.norm() / (4.0 * hover_thrust_coefficient(p))).sqrt();
+    let tau = time_constant(p, w_h, Vector3::zeros());
+    if tau >= MIN_MOTOR_TIME_CONSTANT {
+        return Ok(());
+    }
+    Err(Error::new(format!(
+        "parameters 'rotor_inertia' = {}, 'motor_constant' = {}, 'motor_resistance' = {}: the \
+         motor speed time constant J_P / (K_m^2/R_m + dQ/dOmega) at hover is {tau:.3e} s, below \
+         {MIN_MOTOR_TIME_CONSTANT} s, the 1 ms integration substep would diverge (the white \
+         vehicle: 37 ms)",
+        p.rotor_inertia, p.motor_constant, p.motor_resistance
+    )))
+}
+
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Dynamics {
     params: AnnularParams,
@@ -125,16 +151,16 @@ impl Unit for Dynamics {
             "Annular-wing quadrotor rigid body with rotor inertia and motor electrical dynamics (Gill & D'Andrea 2020, eq. (5)-(9)); NED world, body k_B = thrust axis",
         )
         .var(real("motor_voltage", MOTOR_VOLTAGE, "V").input().starts(&[u_h; 4]).components(ROTORS).describe("Motor voltage u_i of eq. (9), in the rotor's spin direction; clamped to [0, supply_voltage] (default: hover trim)"))
-        .var(real("force", FORCE, "N").input().starts(&[0.0, 0.0, p.mass * p.gravity.z]).components(XYZ).describe("External force on the body, body frame: the propellers' sum F_P^B (from annular_propellers), or the whole F^B = F_W^B + sum F_P^B; wing_force is added (default: hover thrust m g along k_B)"))
-        .var(real("moment", MOMENT, "N.m").input().vector(3).components(XYZ).describe("External moment about the centre of mass, body frame: the propellers' sum [M_P^B + p_Pi x F_P^B] (incl. the rotor torques M_PQ, from annular_propellers), or the whole M^B; wing_moment is added"))
-        .var(real("wing_force", WING_FORCE, "N").input().vector(3).components(XYZ).describe("Wing force F_W^B from annular_wing_aero, body frame; added to 'force' (leave 0 if 'force' carries the total)"))
-        .var(real("wing_moment", WING_MOMENT, "N.m").input().vector(3).components(XYZ).describe("Wing moment M_W^B about the centre of mass from annular_wing_aero, body frame; added to 'moment'"))
-        .var(real("rotor_torque", ROTOR_TORQUE, "N.m").input().starts(&[q_h; 4]).components(ROTORS).describe("Aerodynamic drag torque Q_i = |M_PQ| on each rotor, opposing its rotation (the load of eq. (9); from annular_propellers; default: hover)"))
-        .var(real("position", POSITION, "m").state_output().starts(&[0.0, 0.0, -10.0]).components(NED).nominal(10.0).describe("Position p_B/I, world NED; start value = initial position (default: 10 m altitude, where harmonic_jerk_trajectory starts)"))
-        .var(real("velocity", VELOCITY, "m/s").state_output().vector(3).components(NED).nominal(10.0).describe("Velocity v_B/I, world NED; start value = initial velocity"))
-        .var(real("attitude", ATTITUDE, "1").state_output().starts(&[0.0, 1.0, 0.0, 0.0]).components(WXYZ).describe("Attitude quaternion (w, x, y, z), Hamilton, body to world NED; start value = initial attitude (default: hover, k_B up = half turn about x)"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").state_output().vector(3).components(XYZ).display_unit("deg/s").describe("Body angular velocity omega_B/I, body frame; start value = initial rate"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").state_output().starts(&[w_h; 4]).components(ROTORS).min(0.0).nominal(500.0).display_unit("rpm").describe("Rotor speed magnitude |Omega_i| (direction: rotor_spin); start value = initial speed (default: hover)"))
+        .var(real("force", FORCE, "N").input().starts(&[0.0, 0.0, p.mass * p.gravity.z]).range(&limits::FORCE).components(XYZ).describe("External force on the body, body frame: the propellers' sum F_P^B (from annular_propellers), or the whole F^B = F_W^B + sum F_P^B; wing_force is added (default: hover thrust m g along k_B)"))
+        .var(real("moment", MOMENT, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("External moment about the centre of mass, body frame: the propellers' sum [M_P^B + p_Pi x F_P^B] (incl. the rotor torques M_PQ, from annular_propellers), or the whole M^B; wing_moment is added"))
+        .var(real("wing_force", WING_FORCE, "N").input().vector(3).range(&limits::FORCE).components(XYZ).describe("Wing force F_W^B from annular_wing_aero, body frame; added to 'force' (leave 0 if 'force' carries the total)"))
+        .var(real("wing_moment", WING_MOMENT, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("Wing moment M_W^B about the centre of mass from annular_wing_aero, body frame; added to 'moment'"))
+        .var(real("rotor_torque", ROTOR_TORQUE, "N.m").input().starts(&[q_h; 4]).range(&limits::MOMENT).components(ROTORS).describe("Aerodynamic drag torque Q_i = |M_PQ| on each rotor, opposing its rotation (the load of eq. (9); from annular_propellers; default: hover)"))
+        .var(real("position", POSITION, "m").state_output().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).nominal(10.0).describe("Position p_B/I, world NED; start value = initial position (default: 10 m altitude, where harmonic_jerk_trajectory starts)"))
+        .var(real("velocity", VELOCITY, "m/s").state_output().vector(3).range(&limits::VELOCITY).components(NED).nominal(10.0).describe("Velocity v_B/I, world NED; start value = initial velocity"))
+        .var(real("attitude", ATTITUDE, "1").state_output().starts(&[0.0, 1.0, 0.0, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), Hamilton, body to world NED; start value = initial attitude (default: hover, k_B up = half turn about x)"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").state_output().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).display_unit("deg/s").describe("Body angular velocity omega_B/I, body frame; start value = initial rate"))
+        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").state_output().starts(&[w_h; 4]).components(ROTORS).range(&limits::ROTOR_SPEED).nominal(500.0).display_unit("rpm").describe("Rotor speed magnitude |Omega_i| (direction: rotor_spin); start value = initial speed (default: hover)"))
         .var(real("tilt", TILT, "rad").output().depends_on(range(ATTITUDE, 4)).display_unit("deg").describe("Tilt angle of k_B from the vertical, eq. (71): arccos(-R_22) in NED (0 in hover, pi/2 with k_B horizontal)"));
         for i in 0..3u32 {
             info = info.var(
@@ -172,15 +198,15 @@ impl Unit for Dynamics {
                 var.depends_on = Some(vec![var.vr]);
             }
         }
-        info.var(real("mass", MASS, "kg").parameter().start(p.mass).describe("Vehicle mass m (white vehicle 0.71 kg, Table 1); must be > 0"))
-            .var(real("inertia", INERTIA, "kg.m2").parameter().starts(&[j[(0, 0)], j[(1, 1)], j[(2, 2)]]).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia J_B, body frame (estimated from the component masses, models/src/annular/params.rs)"))
-            .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().starts(&[j[(0, 1)], j[(0, 2)], j[(1, 2)]]).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]); J must be positive definite"))
-            .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).components(NED).describe("Gravity vector g, world NED (the paper's g^I = (0, 0, 9.81) in its z-up frame)"))
-            .var(real("rotor_inertia", ROTOR_INERTIA, "kg.m2").parameter().start(p.rotor_inertia).describe("Axial moment of inertia J_P of one rotor (propeller + motor bell), eq. (8)-(9) (estimate); must be > 0"))
-            .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).describe("Motor torque / back-EMF constant K_m of eq. (9), in N.m/A = V.s/rad (estimate: 1400 rpm/V); must be > 0"))
-            .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).describe("Motor winding resistance R_m of eq. (9) (estimate); must be > 0"))
-            .var(real("supply_voltage", SUPPLY_VOLTAGE, "V").parameter().start(p.supply_voltage).describe("Largest motor voltage (3S LiPo); motor_voltage is clamped to [0, supply_voltage]"))
-            .var(real("rotor_spin", ROTOR_SPIN, "1").parameter().starts(&p.rotor_spin).components(ROTORS).describe("Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must match annular_propellers)"))
+        info.var(real("mass", MASS, "kg").parameter().start(p.mass).range(&limits::MASS).describe("Vehicle mass m (white vehicle 0.71 kg, Table 1); must be > 0"))
+            .var(real("inertia", INERTIA, "kg.m2").parameter().starts(&[j[(0, 0)], j[(1, 1)], j[(2, 2)]]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia J_B, body frame (estimated from the component masses, models/src/annular/params.rs)"))
+            .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().starts(&[j[(0, 1)], j[(0, 2)], j[(1, 2)]]).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]); J must be positive definite"))
+            .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).range(&limits::GRAVITY).components(NED).describe("Gravity vector g, world NED (the paper's g^I = (0, 0, 9.81) in its z-up frame)"))
+            .var(real("rotor_inertia", ROTOR_INERTIA, "kg.m2").parameter().start(p.rotor_inertia).range(&limits::ROTOR_INERTIA).describe("Axial moment of inertia J_P of one rotor (propeller + motor bell), eq. (8)-(9) (estimate); with motor_constant and motor_resistance it must give a motor time constant of at least 1 ms at hover (the integration substep)"))
+            .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).range(&limits::MOTOR_CONSTANT).describe("Motor torque / back-EMF constant K_m of eq. (9), in N.m/A = V.s/rad (estimate: 1400 rpm/V); must be > 0"))
+            .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).range(&limits::MOTOR_RESISTANCE).describe("Motor winding resistance R_m of eq. (9) (estimate); must be > 0"))
+            .var(real("supply_voltage", SUPPLY_VOLTAGE, "V").parameter().start(p.supply_voltage).range(&limits::SUPPLY_VOLTAGE).describe("Largest motor voltage (3S LiPo); motor_voltage is clamped to [0, supply_voltage]"))
+            .var(real("rotor_spin", ROTOR_SPIN, "1").parameter().starts(&p.rotor_spin).min(-1.0).max(1.0).components(ROTORS).describe("Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must match annular_propellers)"))
             .max_internal_step(1e-3)
             .experiment(DefaultExperiment {
                 stop_time: 10.0,
@@ -205,6 +231,7 @@ impl Unit for Dynamics {
         params
             .validate()
             .map_err(unit_params::annular::param_error)?;
+        check_motor_stiffness(&params)?;
         let q = v.array::<4>(ATTITUDE);
         if q.iter().map(|x| x * x).sum::<f64>() < 1e-12 {
             return Err(Error::new(

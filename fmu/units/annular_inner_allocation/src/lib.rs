@@ -43,12 +43,14 @@ use fmu_export::{
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::annular::AnnularError;
 use vtol_controllers::annular::hover_attitude;
 use vtol_controllers::annular::inner_allocation::{
     InnerAllocation, InnerAllocationParams, InnerInputs,
 };
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient};
+use vtol_models::limits;
 
 pub const TORQUE_CMD: Vr = 0;
 pub const THRUST_CMD: Vr = 3;
@@ -138,10 +140,10 @@ impl Unit for InnerAllocationUnit {
             "annular_inner_allocation",
             "Annular-wing inner control allocation (Gill & D'Andrea 2020, sec. 3.6, Algorithm 1, eq. (49)-(68)): rotor speeds for the commanded torque and thrust in oblique flow, fixed point warm-started; sampled",
         )
-        .var(real("torque_cmd", TORQUE_CMD, "N.m").input().vector(3).components(XYZ).describe("Commanded body torque tau^cmd (from annular_attitude_control), body frame"))
-        .var(real("thrust_cmd", THRUST_CMD, "N").input().start(p.mass * p.gravity.z).describe("Commanded collective thrust T^cmd (from annular_position_control) (default: hover m g)"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).components(NED).describe("Reference velocity v_ref, world NED (or the estimated velocity): the air velocity through the rotors and over the wing is -R_cmd^T v_ref (no wind)"))
-        .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Commanded attitude R_B^cmd, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
+        .var(real("torque_cmd", TORQUE_CMD, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("Commanded body torque tau^cmd (from annular_attitude_control), body frame"))
+        .var(real("thrust_cmd", THRUST_CMD, "N").input().start(p.mass * p.gravity.z).range(&limits::FORCE).describe("Commanded collective thrust T^cmd (from annular_position_control) (default: hover m g)"))
+        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity v_ref, world NED (or the estimated velocity): the air velocity through the rotors and over the wing is -R_cmd^T v_ref (no wind)"))
+        .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Commanded attitude R_B^cmd, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
         .var(out("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").starts(&[w_h; 4]).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd: the Algorithm 1 solution, or Omega_H if use_hover_allocation"))
         .var(out("hover_rotor_speed", HOVER_ROTOR_SPEED, "rad/s").starts(&[w_h; 4]).components(ROTORS).describe("Hover allocation Omega_H = sqrt(C^-1 [tau; T]) of eq. (61), negative squares clamped to 0 (Fig. 14's standard hover model)"))
         .var(out("residual", RESIDUAL, "1").describe("Relative residual of (52) at the Algorithm 1 solution, |W*W + C^-1 D W - b| / |b|"))
@@ -150,11 +152,11 @@ impl Unit for InnerAllocationUnit {
         .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A radicand of (63) was clamped at zero (a rotor asked for negative thrust)"))
         .var(integer("predictor_steps", PREDICTOR_STEPS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton steps of (52) that carried the previous solution to this sample's command before the iterations (0 at the first sample, 2 after a jump of the command)"))
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 ok; 1 the sample failed (inputs so large that (52) overflows): outputs held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (500 Hz); must be > 0"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz); must be > 0"))
         .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the allocation (rotor layout, Table 3 propellers, wing moment fit): 0 = white, 1 = blue"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho of the propeller and wing models; must be > 0"))
-        .var(real("tolerance", TOLERANCE, "1").parameter().start(s.tolerance).describe("Stop when the relative residual of (52) is at most this; must be > 0"))
-        .var(integer("max_iterations", MAX_ITERATIONS, s.max_iterations as i32).min(1.0).describe("At most this many applications of (63) per sample"))
+        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the propeller and wing models; must be > 0"))
+        .var(real("tolerance", TOLERANCE, "1").parameter().start(s.tolerance).range(&InnerAllocationParams::TOLERANCE).describe("Stop when the relative residual of (52) is at most this; must be > 0"))
+        .var(integer("max_iterations", MAX_ITERATIONS, s.max_iterations as i32).min(1.0).max(*InnerAllocationParams::MAX_ITERATIONS.end() as f64).describe("At most this many applications of (63) per sample"))
         .var(boolean("use_hover_allocation", USE_HOVER_ALLOCATION, false).describe("Output the hover allocation Omega_H (61) as rotor_speed_cmd instead of the Algorithm 1 solution (the comparison of Fig. 14)"))
     }
 

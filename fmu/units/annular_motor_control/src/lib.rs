@@ -41,10 +41,12 @@ use fmu_export::{
 };
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::annular::AnnularError;
 use vtol_controllers::annular::hover_attitude;
 use vtol_controllers::annular::motor::{MotorController, MotorGains, MotorInputs};
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient, steady_state_voltage};
+use vtol_models::limits;
 
 pub const ROTOR_SPEED_CMD: Vr = 0;
 pub const ROTOR_SPEED: Vr = 4;
@@ -74,6 +76,10 @@ pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.001;
 const NED: &[&str] = &["north", "east", "down"];
 const WXYZ: &[&str] = &["w", "x", "y", "z"];
 const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+
+/// Range of `integral_time`, s: > 0 (k_i = kp / integral_time), so that with `kp` ≤ 1000
+/// k_i stays within `MotorGains::KI`.
+const INTEGRAL_TIME_RANGE: limits::Range = 1e-6..=1e3;
 
 /// The controller's vehicle model from the FMU parameters.
 pub fn vehicle_params(v: &Values) -> Result<AnnularParams, Error> {
@@ -136,22 +142,22 @@ impl Unit for MotorControl {
             "annular_motor_control",
             "Annular-wing motor speed control (Gill & D'Andrea 2020, sec. 3.7, eq. (69)): PI plus feed-forward per rotor, voltage clamped to the supply; sampled",
         )
-        .var(real("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").input().starts(&[w_h; 4]).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd (from annular_inner_allocation) (default: hover)"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).components(ROTORS).describe("Measured rotor speed magnitudes (default: hover)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Velocity for the feed-forward inflow, world NED: the reference velocity (paper) or the estimate; v_A = -R^T velocity"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Attitude for the feed-forward inflow, quaternion (w, x, y, z), body to world NED: the commanded attitude (paper) or the estimate; zero is read as the identity with a warning"))
+        .var(real("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd (from annular_inner_allocation) (default: hover)"))
+        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Measured rotor speed magnitudes (default: hover)"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Velocity for the feed-forward inflow, world NED: the reference velocity (paper) or the estimate; v_A = -R^T velocity"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude for the feed-forward inflow, quaternion (w, x, y, z), body to world NED: the commanded attitude (paper) or the estimate; zero is read as the identity with a warning"))
         .var(real("motor_voltage", MOTOR_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Motor voltage command u_i of eq. (69), in [0, supply_voltage]"))
         .var(real("feedforward_voltage", FEEDFORWARD_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Feed-forward part of the voltage, K_m Omega^cmd + (R_m/K_m) Q (back-EMF term if back_emf_feedforward)"))
         .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A voltage was clamped to [0, supply_voltage] at the last sample (its integrator frozen if winding up)"))
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs).describe("0 ok; 1 the sample failed (inputs so large that (69) overflows): voltages held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (1 kHz); must be > 0"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (1 kHz); must be > 0"))
         .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the feed-forward (propeller torque, Table 3): 0 = white, 1 = blue"))
-        .var(real("kp", KP, "N.m/A").parameter().start(g.kp).describe("Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 100 rad/s speed bandwidth, white vehicle)"))
-        .var(real("integral_time", INTEGRAL_TIME, "s").parameter().start(g.kp / g.ki).describe("Integral time k_p/k_i of eq. (69): k_i = kp / integral_time, V/rad (default: the motor time constant at hover, cancelling its pole); must be > 0"))
-        .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).describe("Motor constant K_m of the feed-forward (= V.s/rad); must be > 0"))
-        .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).describe("Motor resistance R_m of the feed-forward; must be > 0"))
-        .var(real("supply_voltage", SUPPLY_VOLTAGE, "V").parameter().start(p.supply_voltage).describe("Upper voltage limit (battery); must be > 0"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho of the feed-forward drag torque; must be > 0"))
+        .var(real("kp", KP, "N.m/A").parameter().start(g.kp).range(&MotorGains::KP).describe("Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 100 rad/s speed bandwidth, white vehicle)"))
+        .var(real("integral_time", INTEGRAL_TIME, "s").parameter().start(g.kp / g.ki).range(&INTEGRAL_TIME_RANGE).describe("Integral time k_p/k_i of eq. (69): k_i = kp / integral_time, V/rad (default: the motor time constant at hover, cancelling its pole); must be > 0"))
+        .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).range(&limits::MOTOR_CONSTANT).describe("Motor constant K_m of the feed-forward (= V.s/rad); must be > 0"))
+        .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).range(&limits::MOTOR_RESISTANCE).describe("Motor resistance R_m of the feed-forward; must be > 0"))
+        .var(real("supply_voltage", SUPPLY_VOLTAGE, "V").parameter().start(p.supply_voltage).range(&limits::SUPPLY_VOLTAGE).describe("Upper voltage limit (battery); must be > 0"))
+        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the feed-forward drag torque; must be > 0"))
         .var(boolean("back_emf_feedforward", BACK_EMF_FEEDFORWARD, g.back_emf_feedforward).describe("Include the back-EMF K_m Omega^cmd in the feed-forward (the exact steady state of eq. (9)); false = eq. (69) literally"))
     }
 

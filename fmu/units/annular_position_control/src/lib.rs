@@ -65,6 +65,7 @@ use fmu_export::{
 };
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
 use vtol_controllers::annular::outer_allocation::{
     OuterAllocation, OuterAllocationParams, OuterInputs,
@@ -72,6 +73,7 @@ use vtol_controllers::annular::outer_allocation::{
 use vtol_controllers::annular::position::{PositionController, PositionInputs, PositionParams};
 use vtol_controllers::annular::{AnnularError, hover_attitude};
 use vtol_models::annular::AnnularParams;
+use vtol_models::limits;
 
 pub const POSITION_REF: Vr = 0;
 pub const VELOCITY_REF: Vr = 3;
@@ -118,6 +120,10 @@ pub const STATUS_OUT_OF_REACH: i32 = 1;
 pub const STATUS_REFERENCE_OUT_OF_REACH: i32 = 2;
 /// Any other failure (an input so large that (36) overflows): everything held.
 pub const STATUS_FAILED: i32 = 3;
+
+/// Range of `kp_frequency` and `ki_frequency`, 1/s: their square and cube are the library's
+/// `PositionParams::KP` and `PositionParams::KI` ranges.
+const GAIN_FREQUENCY: limits::Range = 0.0..=1e3;
 
 /// Default sample period, s (500 Hz).
 pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
@@ -242,12 +248,12 @@ impl Unit for PositionControl {
             "annular_position_control",
             "Annular-wing position control (Gill & D'Andrea 2020): PID eq. (36), outer allocation eq. (37)-(43) by Newton, feed-forward body rates sec. 3.4; sampled, NED world, body k_B = thrust axis",
         )
-        .var(real("position_ref", POSITION_REF, "m").input().starts(&[0.0, 0.0, -10.0]).components(NED).describe("Reference position p_ref, world NED"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).components(NED).describe("Reference velocity v_ref, world NED; also sets the air frame (38) and the wing force (no wind)"))
-        .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").input().vector(3).components(NED).describe("Reference acceleration a_ref, world NED (feed-forward of (36) and the reference attitude of sec. 3.4)"))
-        .var(real("heading_ref", HEADING_REF, "rad").input().start(0.0).describe("Desired twist psi_ref: heading of i_B once untilted, from north toward east"))
-        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -10.0]).components(NED).describe("Estimated position, world NED"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Estimated velocity, world NED"))
+        .var(real("position_ref", POSITION_REF, "m").input().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).describe("Reference position p_ref, world NED"))
+        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity v_ref, world NED; also sets the air frame (38) and the wing force (no wind)"))
+        .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").input().vector(3).range(&limits::ACCELERATION).components(NED).describe("Reference acceleration a_ref, world NED (feed-forward of (36) and the reference attitude of sec. 3.4)"))
+        .var(real("heading_ref", HEADING_REF, "rad").input().start(0.0).range(&limits::HEADING).describe("Desired twist psi_ref: heading of i_B once untilted, from north toward east"))
+        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).describe("Estimated position, world NED"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Estimated velocity, world NED"))
         .var(out("attitude_cmd", ATTITUDE_CMD, "1").starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Commanded attitude R_B^cmd as a quaternion (w, x, y, z), body to world NED, eq. (43)"))
         .var(out("thrust_cmd", THRUST_CMD, "N").start(p.mass * p.gravity.z).describe("Commanded collective thrust T^cmd along k_B, eq. (41)-(42)"))
         .var(out("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").vector(3).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref (sec. 3.4, backward differencing on SO(3))"))
@@ -258,22 +264,22 @@ impl Unit for PositionControl {
         .var(out("acceleration_cmd", ACCELERATION_CMD, "m/s2").vector(3).components(NED).describe("Commanded acceleration a_cmd of the PID eq. (36), world NED"))
         .var(integer("allocation_iterations", ALLOCATION_ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton/bisection steps of the command allocation at the last sample"))
         .var(integer("allocation_status", ALLOCATION_STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 solved; 1 commanded force out of reach of (41) (command held, integrator frozen next sample); 2 reference force out of reach (reference attitude and rates held); 3 other failure (all held)"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).min(1e-6).describe("Sample period (500 Hz, the paper's fast thread); must be > 0"))
-        .var(real("kp_frequency", KP_FREQUENCY, "1/s").parameter().start(pp.kp.sqrt()).describe("Square root of the proportional gain: k_pp = kp_frequency^2 (1/s^2), eq. (36) (default 12 1/s^2: triple pole at -2 rad/s)"))
-        .var(real("ki_frequency", KI_FREQUENCY, "1/s").parameter().start(pp.ki.cbrt()).describe("Cube root of the integral gain: k_pi = ki_frequency^3 (1/s^3), eq. (36) (default 8 1/s^3)"))
-        .var(real("kd", KD, "1/s").parameter().start(pp.kd).describe("Derivative (velocity) gain k_pd of eq. (36)"))
-        .var(real("max_integral_accel", MAX_INTEGRAL_ACCEL, "m/s2").parameter().start(pp.ki * pp.integral_limit).describe("Bound on each component of the integral term k_pi * int(p_ref - p) dt (anti-windup; the library's integral_limit = this / k_pi)"))
-        .var(real("max_feedback_accel", MAX_FEEDBACK_ACCEL, "m/s2").parameter().start(pp.max_feedback_accel).describe("Bound on the norm of the feedback part of (36) (conditional integration while active); must be > 0"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz, the paper's fast thread); must be > 0"))
+        .var(real("kp_frequency", KP_FREQUENCY, "1/s").parameter().start(pp.kp.sqrt()).range(&GAIN_FREQUENCY).describe("Square root of the proportional gain: k_pp = kp_frequency^2 (1/s^2), eq. (36) (default 12 1/s^2: triple pole at -2 rad/s)"))
+        .var(real("ki_frequency", KI_FREQUENCY, "1/s").parameter().start(pp.ki.cbrt()).range(&GAIN_FREQUENCY).describe("Cube root of the integral gain: k_pi = ki_frequency^3 (1/s^3), eq. (36) (default 8 1/s^3)"))
+        .var(real("kd", KD, "1/s").parameter().start(pp.kd).range(&PositionParams::KD).describe("Derivative (velocity) gain k_pd of eq. (36)"))
+        .var(real("max_integral_accel", MAX_INTEGRAL_ACCEL, "m/s2").parameter().start(pp.ki * pp.integral_limit).min(0.0).max(*limits::ACCELERATION.end()).describe("Bound on each component of the integral term k_pi * int(p_ref - p) dt (anti-windup; the library's integral_limit = this / k_pi)"))
+        .var(real("max_feedback_accel", MAX_FEEDBACK_ACCEL, "m/s2").parameter().start(pp.max_feedback_accel).min(1e-3).max(*limits::ACCELERATION.end()).describe("Bound on the norm of the feedback part of (36) (conditional integration while active); must be > 0; set it to its maximum to disable"))
         .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Wing fit of the allocation's wing force (19)-(20): 0 = white (flat plate), 1 = blue (E169-il), Table 2"))
-        .var(real("mass", MASS, "kg").parameter().start(p.mass).describe("Vehicle mass m of (37) (white: 0.71 kg); must be > 0"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho of (41); must be > 0"))
-        .var(real("max_thrust", MAX_THRUST, "N").parameter().start(alloc.max_thrust).describe("Upper bound of the collective thrust (Fig. 12: 25 N); must be > 0"))
-        .var(real("allocation_tolerance", ALLOCATION_TOLERANCE, "N").parameter().start(alloc.tolerance).describe("Tolerance on the force residual of (42); must be > 0"))
-        .var(integer("allocation_max_iterations", ALLOCATION_MAX_ITERATIONS, alloc.max_iterations as i32).min(1.0).describe("Newton/bisection iterations per bracket of the allocation"))
-        .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).components(NED).describe("Gravity g, world NED"))
-        .var(real("feedforward_filter", FEEDFORWARD_FILTER, "s").parameter().start(ff.filter_time_constant).min(0.0).describe("Time constant of the first-order low-pass on the feed-forward body rate (its difference is the feed-forward angular acceleration), against the kinks of the wing fit; 0 = plain backward differencing"))
-        .var(real("knot_smoothing", KNOT_SMOOTHING, "rad").parameter().start(alloc.knot_smoothing).min(0.0).describe("Half-width of the smoothing of each knot of the wing fits (19)-(20) in the allocation (sec. 3.3), capped at 0.45 x the distance to the next knot; 0 = the fits as printed"))
-        .var(real("max_feedforward_angular_acceleration", MAX_FEEDFORWARD_ANGULAR_ACCELERATION, "rad/s2").parameter().start(ff.max_angular_acceleration).min(0.0).describe("Bound on the norm of the feed-forward angular acceleration (set it large to disable)"))
+        .var(real("mass", MASS, "kg").parameter().start(p.mass).range(&limits::MASS).describe("Vehicle mass m of (37) (white: 0.71 kg); must be > 0"))
+        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of (41); must be > 0"))
+        .var(real("max_thrust", MAX_THRUST, "N").parameter().start(alloc.max_thrust).range(&OuterAllocationParams::MAX_THRUST).describe("Upper bound of the collective thrust (Fig. 12: 25 N); must be > 0"))
+        .var(real("allocation_tolerance", ALLOCATION_TOLERANCE, "N").parameter().start(alloc.tolerance).range(&OuterAllocationParams::TOLERANCE).describe("Tolerance on the force residual of (42); must be > 0"))
+        .var(integer("allocation_max_iterations", ALLOCATION_MAX_ITERATIONS, alloc.max_iterations as i32).min(1.0).max(*OuterAllocationParams::MAX_ITERATIONS.end() as f64).describe("Newton/bisection iterations per bracket of the allocation"))
+        .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).range(&limits::GRAVITY).components(NED).describe("Gravity g, world NED"))
+        .var(real("feedforward_filter", FEEDFORWARD_FILTER, "s").parameter().start(ff.filter_time_constant).range(&FeedForwardShaping::FILTER_TIME_CONSTANT).describe("Time constant of the first-order low-pass on the feed-forward body rate (its difference is the feed-forward angular acceleration), against the kinks of the wing fit; 0 = plain backward differencing"))
+        .var(real("knot_smoothing", KNOT_SMOOTHING, "rad").parameter().start(alloc.knot_smoothing).range(&OuterAllocationParams::KNOT_SMOOTHING).describe("Half-width of the smoothing of each knot of the wing fits (19)-(20) in the allocation (sec. 3.3), capped at 0.45 x the distance to the next knot; 0 = the fits as printed"))
+        .var(real("max_feedforward_angular_acceleration", MAX_FEEDFORWARD_ANGULAR_ACCELERATION, "rad/s2").parameter().start(ff.max_angular_acceleration).min(0.0).max(*limits::ANGULAR_ACCELERATION.end()).describe("Bound on the norm of the feed-forward angular acceleration (set it to its maximum, 1e6, to disable)"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {

@@ -31,9 +31,11 @@
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, boolean, export_fmi2, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_models::annular::{
     AnnularParams, PropellerCoefficients, hover_thrust_coefficient, rotor_loads,
 };
+use vtol_models::limits;
 
 pub const ROTOR_SPEED: Vr = 0;
 pub const VELOCITY: Vr = 4;
@@ -82,6 +84,9 @@ pub const PROPELLER_FIELDS: [(&str, &str); 12] = [
         "c_PP,lambda_c mu of eq. (32) (not in Table 3: 0)",
     ),
 ];
+
+/// The static coefficients of [`PROPELLER_FIELDS`], which must be > 0.
+const STATIC_FIELDS: [&str; 2] = ["thrust_0", "torque_0"];
 
 /// The constants as the array of [`PROPELLER_FIELDS`].
 pub fn propeller_to_array(c: &PropellerCoefficients) -> [f64; 12] {
@@ -153,11 +158,11 @@ impl Unit for Propellers {
             "annular_propellers",
             "Annular-wing quadrotor propellers in oblique flow (Gill & D'Andrea 2020, eq. (26)-(35), Table 3): per-rotor loads and totals about the centre of mass; NED world, body k_B = thrust axis",
         )
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).components(&ROTORS).display_unit("rpm").describe("Rotor speed magnitude |Omega_i| (direction: rotor_spin; default: hover)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Vehicle velocity v_B/I, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[0.0, 1.0, 0.0, 0.0]).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero quaternion is read as the identity with a warning"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).components(XYZ).describe("Body angular velocity; used only with exact_rotor_inflow (v_A/Pi = v_A/B - omega x p_Pi)"))
-        .var(real("wind", WIND, "m/s").input().vector(3).components(NED).describe("Wind (velocity of the air), world NED; v_A/B^B = R^T (wind - v), eq. (1)"))
+        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(&ROTORS).display_unit("rpm").describe("Rotor speed magnitude |Omega_i| (direction: rotor_spin; default: hover)"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Vehicle velocity v_B/I, world NED"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&[0.0, 1.0, 0.0, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero quaternion is read as the identity with a warning"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Body angular velocity; used only with exact_rotor_inflow (v_A/Pi = v_A/B - omega x p_Pi)"))
+        .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind (velocity of the air), world NED; v_A/B^B = R^T (wind - v), eq. (1)"))
         .var(real("force", FORCE, "N").output().vector(3).components(XYZ).depends_on(all()).describe("Total propeller force sum F_P^B, eq. (26), body frame"))
         .var(real("moment", MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(all()).describe("Total propeller moment about the centre of mass, sum [M_P^B + p_Pi x F_P^B], eq. (27) and (8), body frame (includes the rotor torques M_PQ)"));
         for i in 0..4u32 {
@@ -172,10 +177,10 @@ impl Unit for Propellers {
                 .var(real(&format!("rotor_torque[{}]", i + 1), ROTOR_TORQUE + i, "N.m").output().depends_on(deps()).describe(&format!("Aerodynamic drag torque Q = |M_PQ| of {}, eq. (33), opposing its rotation (negative = windmilling); the load of eq. (9) in annular_dynamics", ROTORS[i as usize])));
         }
         info = info
-            .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho (ISA sea level 1.225); must be > 0"))
-            .var(real("prop_radius", PROP_RADIUS, "m").parameter().start(p.prop_radius).describe("Propeller radius R (8x4.5 in: 0.1016 m); must be > 0"))
-            .var(real("rotor_position", ROTOR_POSITION, "m").parameter().matrix(4, 3).starts(&positions).components(XYZ).describe("Rotor hub positions p_Pi/B from the centre of mass, body frame (row = rotor; arm length and height estimated, models/src/annular/params.rs)"))
-            .var(real("rotor_spin", ROTOR_SPIN, "1").parameter().starts(&p.rotor_spin).components(&ROTORS).describe("Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must match annular_dynamics)"))
+            .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225); must be > 0"))
+            .var(real("prop_radius", PROP_RADIUS, "m").parameter().start(p.prop_radius).range(&limits::LENGTH).describe("Propeller radius R (8x4.5 in: 0.1016 m); must be > 0"))
+            .var(real("rotor_position", ROTOR_POSITION, "m").parameter().matrix(4, 3).starts(&positions).range(&limits::OFFSET).components(XYZ).describe("Rotor hub positions p_Pi/B from the centre of mass, body frame (row = rotor; arm length and height estimated, models/src/annular/params.rs)"))
+            .var(real("rotor_spin", ROTOR_SPIN, "1").parameter().starts(&p.rotor_spin).min(-1.0).max(1.0).components(&ROTORS).describe("Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must match annular_dynamics)"))
             .var(boolean("exact_rotor_inflow", EXACT_ROTOR_INFLOW, false).describe("false (the paper, approximation (10)): every rotor sees the body's air velocity; true: v_A/B - omega x p_Pi (adds rate damping)"));
         let table3 = propeller_to_array(&p.propeller);
         for (i, (name, text)) in PROPELLER_FIELDS.iter().enumerate() {
@@ -183,6 +188,11 @@ impl Unit for Propellers {
                 real(&format!("propeller.{name}"), PROPELLER + i as Vr, "1")
                     .parameter()
                     .start(table3[i])
+                    .range(if STATIC_FIELDS.contains(name) {
+                        &limits::STATIC_ROTOR_COEFFICIENT
+                    } else {
+                        &limits::ROTOR_COEFFICIENT
+                    })
                     .describe(&format!(
                         "{text} (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)"
                     )),

@@ -43,9 +43,11 @@ use fmu_export::{
 };
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_models::annular::{
     AnnularParams, ParamError, WingCoefficientNoise, WingFit, WingNoise, coefficients, wing_loads,
 };
+use vtol_models::limits;
 
 pub const VELOCITY: Vr = 0;
 pub const ATTITUDE: Vr = 3;
@@ -232,9 +234,9 @@ impl Unit for WingAero {
             "annular_wing_aero",
             "Annular-wing aerodynamic loads (Gill & D'Andrea 2020, eq. (11)-(22), Table 2 white/blue fits) with seeded colored coefficient noise eq. (17)-(18); NED world, body k_B = thrust axis",
         )
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Vehicle velocity v_B/I, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[0.0, 1.0, 0.0, 0.0]).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero quaternion is read as the identity with a warning"))
-        .var(real("wind", WIND, "m/s").input().vector(3).components(NED).describe("Wind (velocity of the air) v_A/I, world NED; v_A/B^B = R^T (wind - v), eq. (1)"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Vehicle velocity v_B/I, world NED"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&[0.0, 1.0, 0.0, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero quaternion is read as the identity with a warning"))
+        .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind (velocity of the air) v_A/I, world NED; v_A/B^B = R^T (wind - v), eq. (1)"))
         .var(real("force", FORCE, "N").output().vector(3).components(XYZ).depends_on(inputs()).describe("Wing force F_W^B = R_A^B (F_WD, 0, F_WL), eq. (11), body frame"))
         .var(real("moment", MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(inputs()).describe("Wing moment M_W^B = R_A^B (0, M_WP, 0), eq. (12), body frame, about the centre of mass (quarter chord)"))
         .var(real("airspeed", AIRSPEED, "m/s").output().depends_on((VELOCITY..VELOCITY + 3).chain(WIND..WIND + 3)).describe("Airspeed V_inf = |wind - v|"))
@@ -242,21 +244,26 @@ impl Unit for WingAero {
         .var(real("lift_coefficient", LIFT_COEFFICIENT, "1").output().depends_on(inputs()).describe("Lift coefficient C_WL(alpha, t) = mean fit eq. (19) + noise, eq. (17)"))
         .var(real("drag_coefficient", DRAG_COEFFICIENT, "1").output().depends_on(inputs()).describe("Drag coefficient C_WD(alpha, t) = mean fit eq. (20) + noise"))
         .var(real("moment_coefficient", MOMENT_COEFFICIENT, "1").output().depends_on(inputs()).describe("Pitching-moment coefficient C_WP(alpha, t) = mean fit eq. (22) + noise"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).describe("Air density rho (ISA sea level 1.225); must be > 0"))
-        .var(real("diameter", DIAMETER, "m").parameter().start(p.diameter).describe("Wing diameter D (0.70 m, section 2.1); the reference area is S = D c"))
-        .var(real("chord", CHORD, "m").parameter().start(p.chord).describe("Wing chord c, the pitching-moment reference length (sized for 7 N at 10 m/s and 12 deg, section 2.1)"))
+        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225); must be > 0"))
+        .var(real("diameter", DIAMETER, "m").parameter().start(p.diameter).range(&limits::LENGTH).describe("Wing diameter D (0.70 m, section 2.1); the reference area is S = D c"))
+        .var(real("chord", CHORD, "m").parameter().start(p.chord).range(&limits::LENGTH).describe("Wing chord c, the pitching-moment reference length (sized for 7 N at 10 m/s and 12 deg, section 2.1)"))
         .var(integer("wing", WING, WING_WHITE).min(0.0).max(2.0).describe("Coefficient fit: 0 = white (flat plate), 1 = blue (E169-il), Table 2 made continuous with an estimated c_p,alpha; 2 = the custom_wing.* parameters"))
         .var(boolean("noise_enabled", NOISE_ENABLED, false).describe("Add the colored coefficient noise of eq. (17)-(18); false = exactly the mean model"))
-        .var(integer("noise_seed", NOISE_SEED, 1).min(0.0).describe("Noise seed: the same seed gives the same noise"))
-        .var(real("noise_time_constant", NOISE_TIME_CONSTANT, "s").parameter().start(p.wing_noise_time_constant).describe("Time constant tau of the noise process eq. (18) (Table 2: 0.02 s); must be > 0"))
-        .var(real("noise_std", NOISE_STD, "1").parameter().start(p.wing_noise_std).describe("Stationary standard deviation of each coefficient noise (0.032 from Table 2's Var[eta_u] = 100, see models/src/annular/params.rs NOISE_STD); must be >= 0"))
-        .var(real("noise_sample_period", NOISE_SAMPLE_PERIOD, "s").parameter().start(vtol_models::annular::params::NOISE_SAMPLE_PERIOD).describe("The noise advances (exactly, for this step) at every multiple of this period and is held in between (time events in ME); must be > 0"));
+        .var(integer("noise_seed", NOISE_SEED, 1).min(0.0).max(i32::MAX.into()).describe("Noise seed: the same seed gives the same noise"))
+        .var(real("noise_time_constant", NOISE_TIME_CONSTANT, "s").parameter().start(p.wing_noise_time_constant).range(&limits::TIME_CONSTANT).describe("Time constant tau of the noise process eq. (18) (Table 2: 0.02 s); must be > 0"))
+        .var(real("noise_std", NOISE_STD, "1").parameter().start(p.wing_noise_std).range(&limits::COEFFICIENT_NOISE_STD).describe("Stationary standard deviation of each coefficient noise (0.032 from Table 2's Var[eta_u] = 100, see models/src/annular/params.rs NOISE_STD); must be >= 0"))
+        .var(real("noise_sample_period", NOISE_SAMPLE_PERIOD, "s").parameter().start(vtol_models::annular::params::NOISE_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("The noise advances (exactly, for this step) at every multiple of this period and is held in between (time events in ME); must be > 0"));
         let white = fit_to_array(&WingFit::white());
         for (i, (name, unit, text)) in FIT_FIELDS.iter().enumerate() {
             info = info.var(
                 real(&format!("custom_wing.{name}"), CUSTOM_WING + i as Vr, unit)
                     .parameter()
                     .start(white[i])
+                    .range(if name.starts_with("alpha_") {
+                        &limits::KNOT_ANGLE
+                    } else {
+                        &limits::COEFFICIENT
+                    })
                     .describe(&format!(
                         "{text}; used only when wing = 2 (default: the white fit)"
                     )),

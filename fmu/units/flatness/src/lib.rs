@@ -14,8 +14,10 @@ use fmu_export::{
 };
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::flatness::{Branch, Flatness, FlatnessParams, Memory, Reference};
 use vtol_controllers::trajectory::Trajectory;
+use vtol_models::limits;
 
 const WIND_ESTIMATE: Vr = 0;
 const POSITION_REF: Vr = 10;
@@ -70,7 +72,7 @@ impl Unit for FlatnessUnit {
             "flatness",
             "Differential-flatness transform of the tail-sitter (Lu et al. 2023, Algorithm 1): reference state, input and MPC preview from a flat-output trajectory",
         )
-        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).components(NED).describe("Surrogate wind w_bar compensated in the transform (sec. 4.4; 0 = no compensation)"))
+        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Surrogate wind w_bar compensated in the transform (sec. 4.4; 0 = no compensation)"))
         .var(real("position_ref", POSITION_REF, "m").discrete_output().vector(3).components(NED).depends_on(w).describe("Reference position p_d, world NED"))
         .var(real("velocity_ref", VELOCITY_REF, "m/s").discrete_output().vector(3).components(NED).depends_on(w).describe("Reference velocity v_d, world NED"))
         .var(real("attitude_ref", ATTITUDE_REF, "1").discrete_output().vector(4).components(WXYZ).depends_on(w).describe("Reference attitude R_d as a quaternion (w, x, y, z), eq. (24)"))
@@ -88,10 +90,10 @@ impl Unit for FlatnessUnit {
         .var(real("preview_thrust_accel", PREVIEW_THRUST_ACCEL, "m/s2").discrete_output().vector(ROWS).depends_on(w).describe("Preview: entry j is a_T at t + (j-1) preview_step"))
         .var(real("preview_angular_velocity", PREVIEW_ANGULAR_VELOCITY, "rad/s").discrete_output().matrix(ROWS, 3).components(XYZ).depends_on(w).describe("Preview: row j is omega_d at t + (j-1) preview_step"))
         .var(integer("horizon", HORIZON, (ROWS - 1) as i32).min(1.0).max((ROWS - 1) as f64).describe("MPC horizon N: preview rows beyond N + 1 repeat row N + 1"))
-        .var(real("preview_step", PREVIEW_STEP, "s").parameter().start(0.01).min(1e-6).describe("Time between preview rows (the MPC sample period, 100 Hz)"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).min(1e-6).describe("Sample period of the reference now; preview_step must be a whole multiple"))
-        .var(real("v_min", V_MIN, "m/s").parameter().start(p.v_min).min(0.0).describe("Airspeed threshold of the low-airspeed branch (sec. 4.3.2)"))
-        .var(real("gamma_min", GAMMA_MIN, "rad").parameter().start(p.gamma_min).min(0.0).display_unit("deg").describe("Angle threshold of the set Gamma (sec. 4.3.3)"))
+        .var(real("preview_step", PREVIEW_STEP, "s").parameter().start(0.01).range(&limits::SAMPLE_PERIOD).describe("Time between preview rows (the MPC sample period, 100 Hz)"))
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).range(&limits::SAMPLE_PERIOD).describe("Sample period of the reference now; preview_step must be a whole multiple"))
+        .var(real("v_min", V_MIN, "m/s").parameter().start(p.v_min).range(&FlatnessParams::V_MIN).describe("Airspeed threshold of the low-airspeed branch (sec. 4.3.2)"))
+        .var(real("gamma_min", GAMMA_MIN, "rad").parameter().start(p.gamma_min).range(&FlatnessParams::GAMMA_MIN).display_unit("deg").describe("Angle threshold of the set Gamma (sec. 4.3.3), strictly inside (0, pi/2)"))
         .experiment(DefaultExperiment { stop_time: 12.0, ..Default::default() });
         let info = unit_params::trajectory::declare(info, TRAJECTORY_FILE);
         let info = unit_params::rigid_body::declare(info, RIGID_BODY);

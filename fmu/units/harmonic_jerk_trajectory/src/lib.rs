@@ -32,9 +32,11 @@
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, integer, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::annular::trajectory::{
     CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
 };
+use vtol_models::limits;
 
 pub const POSITION_REF: Vr = 0;
 pub const VELOCITY_REF: Vr = 3;
@@ -124,16 +126,16 @@ impl Unit for HarmonicJerkUnit {
         .var(real("jerk_ref", JERK_REF, "m/s3").output().vector(3).components(NED).depends_on([]).describe("Reference jerk, world NED: a raised-cosine pulse along each move, eq. (70)"))
         .var(real("snap_ref", SNAP_REF, "m/s4").output().vector(3).components(NED).depends_on([]).describe("Reference snap (continuous; the crackle is bounded), world NED"))
         .var(real("duration", DURATION, "s").output().depends_on([]).describe("Time from departure_time to the arrival at the last waypoint (dwell not included) or the end of the circle; afterwards that point is held"))
-        .var(real("start_position", START_POSITION, "m").parameter().starts(&DEFAULT_START).components(NED).describe("Position held until departure_time, world NED (default: 10 m altitude)"))
-        .var(real("departure_time", DEPARTURE_TIME, "s").parameter().start(0.0).describe("Simulation time at which the first move starts"))
-        .var(real("max_velocity", MAX_VELOCITY, "m/s").parameter().start(lim.velocity).describe("Peak speed along each move (sec. 5: 10 m/s); must be > 0"))
-        .var(real("max_acceleration", MAX_ACCELERATION, "m/s2").parameter().start(lim.acceleration).describe("Peak acceleration along each move (not given in the paper: 2.5); must be > 0"))
-        .var(real("max_jerk", MAX_JERK, "m/s3").parameter().start(lim.jerk).describe("Peak jerk j_max of eq. (70) along each move (not given in the paper: 2.5); must be > 0"))
-        .var(real("waypoint", WAYPOINT, "m").parameter().matrix(MAX_WAYPOINTS, 3).starts(&waypoints).components(NED).describe("Waypoints in order, world NED, row j = waypoint j; only the first waypoint_count rows are used (default: 60 m north, the sec. 5 straight line)"))
-        .var(real("dwell", DWELL, "s").parameter().vector(MAX_WAYPOINTS).describe("Hold time at each waypoint after arriving, s (>= 0)"))
+        .var(real("start_position", START_POSITION, "m").parameter().starts(&DEFAULT_START).range(&limits::POSITION).components(NED).describe("Position held until departure_time, world NED (default: 10 m altitude)"))
+        .var(real("departure_time", DEPARTURE_TIME, "s").parameter().start(0.0).range(&limits::TIME).describe("Simulation time at which the first move starts"))
+        .var(real("max_velocity", MAX_VELOCITY, "m/s").parameter().start(lim.velocity).range(&MotionLimits::VELOCITY).describe("Peak speed along each move (sec. 5: 10 m/s); must be > 0"))
+        .var(real("max_acceleration", MAX_ACCELERATION, "m/s2").parameter().start(lim.acceleration).range(&MotionLimits::ACCELERATION).describe("Peak acceleration along each move (not given in the paper: 2.5); must be > 0"))
+        .var(real("max_jerk", MAX_JERK, "m/s3").parameter().start(lim.jerk).range(&MotionLimits::JERK).describe("Peak jerk j_max of eq. (70) along each move (not given in the paper: 2.5); must be > 0"))
+        .var(real("waypoint", WAYPOINT, "m").parameter().matrix(MAX_WAYPOINTS, 3).starts(&waypoints).range(&limits::POSITION).components(NED).describe("Waypoints in order, world NED, row j = waypoint j; only the first waypoint_count rows are used (default: 60 m north, the sec. 5 straight line)"))
+        .var(real("dwell", DWELL, "s").parameter().vector(MAX_WAYPOINTS).range(&limits::DURATION).describe("Hold time at each waypoint after arriving, s (>= 0)"))
         .var(integer("waypoint_count", WAYPOINT_COUNT, 1).min(0.0).max(MAX_WAYPOINTS as f64).describe("Number of waypoints used, 0..8 (0: hold start_position)"))
-        .var(real("circle_radius", CIRCLE_RADIUS, "m").parameter().start(10.0).describe("Radius of the circle flown when circle_laps > 0 (sec. 5: 10 m); must be > 0"))
-        .var(real("circle_laps", CIRCLE_LAPS, "1").parameter().start(0.0).describe("Laps of a horizontal circle instead of the waypoints: from rest at start_position, centred circle_radius south of it, heading east first (north -> east), the arc length a harmonic-jerk profile (70) within the limits; 0 = fly the waypoints"))
+        .var(real("circle_radius", CIRCLE_RADIUS, "m").parameter().start(10.0).range(&CircleTrajectory::RADIUS).describe("Radius of the circle flown when circle_laps > 0 (sec. 5: 10 m); must be > 0"))
+        .var(real("circle_laps", CIRCLE_LAPS, "1").parameter().start(0.0).min(0.0).max(*CircleTrajectory::LAPS.end()).describe("Laps of a horizontal circle instead of the waypoints: from rest at start_position, centred circle_radius south of it, heading east first (north -> east), the arc length a harmonic-jerk profile (70) within the limits; 0 = fly the waypoints"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {

@@ -16,9 +16,11 @@ use fmu_export::{
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::mpc::{
     MAX_HORIZON, Mpc, MpcParams, NU, NX, PreviewPoint, QpPath, SolverStatus, State,
 };
+use vtol_models::limits;
 
 const POSITION: Vr = 0;
 const VELOCITY: Vr = 3;
@@ -103,15 +105,15 @@ impl Unit for MpcUnit {
             "mpc",
             "On-manifold MPC of the tail-sitter (Lu et al. 2023, sec. 7, eq. (54)-(62)): thrust acceleration and body-rate commands from the state and the flatness preview, 100 Hz",
         )
-        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).components(NED).describe("Measured position p, world NED"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Measured velocity v, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[std::f64::consts::FRAC_1_SQRT_2, 0.0, std::f64::consts::FRAC_1_SQRT_2, 0.0]).components(WXYZ).describe("Measured attitude R as a quaternion (w, x, y, z), body to world"))
-        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).components(NED).describe("Surrogate wind w_bar of the preview (the same value as flatness.wind_estimate)"))
-        .var(real("preview_position", PREVIEW_POSITION, "m").input().matrix(ROWS, 3).components(NED).describe("Preview from flatness: row j is p_d at t + (j-1) period"))
-        .var(real("preview_velocity", PREVIEW_VELOCITY, "m/s").input().matrix(ROWS, 3).components(NED).describe("Preview from flatness: row j is v_d at t + (j-1) period"))
-        .var(real("preview_attitude", PREVIEW_ATTITUDE, "1").input().matrix(ROWS, 4).components(WXYZ).describe("Preview from flatness: row j is R_d as a quaternion at t + (j-1) period"))
-        .var(real("preview_thrust_accel", PREVIEW_THRUST_ACCEL, "m/s2").input().vector(ROWS).describe("Preview from flatness: entry j is a_T,d at t + (j-1) period"))
-        .var(real("preview_angular_velocity", PREVIEW_ANGULAR_VELOCITY, "rad/s").input().matrix(ROWS, 3).components(XYZ).describe("Preview from flatness: row j is omega_d at t + (j-1) period"))
+        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).range(&limits::POSITION).components(NED).describe("Measured position p, world NED"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Measured velocity v, world NED"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&[std::f64::consts::FRAC_1_SQRT_2, 0.0, std::f64::consts::FRAC_1_SQRT_2, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Measured attitude R as a quaternion (w, x, y, z), body to world"))
+        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Surrogate wind w_bar of the preview (the same value as flatness.wind_estimate)"))
+        .var(real("preview_position", PREVIEW_POSITION, "m").input().matrix(ROWS, 3).range(&limits::POSITION).components(NED).describe("Preview from flatness: row j is p_d at t + (j-1) period"))
+        .var(real("preview_velocity", PREVIEW_VELOCITY, "m/s").input().matrix(ROWS, 3).range(&limits::VELOCITY).components(NED).describe("Preview from flatness: row j is v_d at t + (j-1) period"))
+        .var(real("preview_attitude", PREVIEW_ATTITUDE, "1").input().matrix(ROWS, 4).range(&limits::QUATERNION).components(WXYZ).describe("Preview from flatness: row j is R_d as a quaternion at t + (j-1) period"))
+        .var(real("preview_thrust_accel", PREVIEW_THRUST_ACCEL, "m/s2").input().vector(ROWS).range(&limits::ACCELERATION).describe("Preview from flatness: entry j is a_T,d at t + (j-1) period"))
+        .var(real("preview_angular_velocity", PREVIEW_ANGULAR_VELOCITY, "rad/s").input().matrix(ROWS, 3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Preview from flatness: row j is omega_d at t + (j-1) period"))
         .var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").discrete_output().start(vtol_models::honghu::GRAVITY).depends_on(deps.clone()).describe("Commanded thrust acceleration a_T, eq. (62)"))
         .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").discrete_output().vector(3).components(XYZ).depends_on(deps.clone()).describe("Commanded body rates omega, eq. (62)"))
         .var(real("solve_time", SOLVE_TIME, "s").discrete_output().depends_on(deps.clone()).describe("Wall time of the last step (linearize, build, solve, command): a measurement, which varies with the machine and its load; no other output depends on it (the unit sets no wall-clock limit, clarabel stops on max_iter only)"))
@@ -119,14 +121,14 @@ impl Unit for MpcUnit {
         .var(integer("iterations", ITERATIONS, 0).discrete_output().depends_on(deps.clone()).describe("clarabel interior-point iterations of the last step (0 on the Riccati path)"))
         .var(integer("qp_path", QP_PATH, 0).discrete_output().depends_on(deps).describe("0 Riccati (no bound active: the exact QP optimum), 1 clarabel (a bound active), 2 no QP (fallback)"))
         .var(integer("horizon", HORIZON, p.horizon as i32).min(1.0).max(MAX_HORIZON as f64).describe("Horizon N (paper: 12); uses preview rows 1..N"))
-        .var(real("period", PERIOD, "s").parameter().start(p.dt).min(1e-6).describe("Sample period and step of the discretization (61) (paper: 0.01 s); must equal flatness.preview_step"))
-        .var(integer("max_iter", MAX_ITER, p.max_iter as i32).min(1.0).describe("clarabel iteration limit; beyond it the command falls back to the reference input"))
-        .var(real("q_diag", Q_DIAG, "1").parameter().starts(&p.q_diag).components(ERROR_STATE).describe("Diagonal of the stage weight Q on (dp, dv, dtheta), sec. 8.1"))
-        .var(real("r_diag", R_DIAG, "1").parameter().starts(&p.r_diag).components(INPUT).describe("Diagonal of the input weight R on (da_T, domega), sec. 8.1"))
-        .var(real("p_diag", P_DIAG, "1").parameter().starts(&p.p_diag).components(ERROR_STATE).describe("Diagonal of the terminal weight P_N (paper: P_N = Q)"))
-        .var(real("thrust_accel_min", THRUST_ACCEL_MIN, "m/s2").parameter().start(p.u_min[0]).describe("Lower bound on the a_T command"))
-        .var(real("thrust_accel_max", THRUST_ACCEL_MAX, "m/s2").parameter().start(p.u_max[0]).describe("Upper bound on the a_T command (full throttle: g / hover throttle)"))
-        .var(real("angular_velocity_max", ANGULAR_VELOCITY_MAX, "rad/s").parameter().starts(&p.u_max[1..]).components(XYZ).display_unit("deg/s").describe("Bound on each body-rate command, |omega_i| <= max"))
+        .var(real("period", PERIOD, "s").parameter().start(p.dt).range(&limits::SAMPLE_PERIOD).describe("Sample period and step of the discretization (61) (paper: 0.01 s); must equal flatness.preview_step"))
+        .var(integer("max_iter", MAX_ITER, p.max_iter as i32).min(1.0).max(f64::from(*MpcParams::MAX_ITER.end())).describe("clarabel iteration limit; beyond it the command falls back to the reference input"))
+        .var(real("q_diag", Q_DIAG, "1").parameter().starts(&p.q_diag).range(&MpcParams::WEIGHT).components(ERROR_STATE).describe("Diagonal of the stage weight Q on (dp, dv, dtheta), sec. 8.1"))
+        .var(real("r_diag", R_DIAG, "1").parameter().starts(&p.r_diag).range(&MpcParams::INPUT_WEIGHT).components(INPUT).describe("Diagonal of the input weight R on (da_T, domega), sec. 8.1; > 0"))
+        .var(real("p_diag", P_DIAG, "1").parameter().starts(&p.p_diag).range(&MpcParams::WEIGHT).components(ERROR_STATE).describe("Diagonal of the terminal weight P_N (paper: P_N = Q)"))
+        .var(real("thrust_accel_min", THRUST_ACCEL_MIN, "m/s2").parameter().start(p.u_min[0]).range(&limits::ACCELERATION).describe("Lower bound on the a_T command; must be < thrust_accel_max"))
+        .var(real("thrust_accel_max", THRUST_ACCEL_MAX, "m/s2").parameter().start(p.u_max[0]).range(&limits::ACCELERATION).describe("Upper bound on the a_T command (full throttle: g / hover throttle)"))
+        .var(real("angular_velocity_max", ANGULAR_VELOCITY_MAX, "rad/s").parameter().starts(&p.u_max[1..]).min(1e-3).max(*limits::ANGULAR_VELOCITY.end()).components(XYZ).display_unit("deg/s").describe("Bound on each body-rate command, |omega_i| <= max"))
         .experiment(DefaultExperiment { stop_time: 10.0, ..Default::default() });
         let info = unit_params::rigid_body::declare(info, RIGID_BODY);
         unit_params::aero::declare(info, AERO)

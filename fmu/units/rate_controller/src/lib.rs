@@ -7,7 +7,9 @@ use fmu_export::{
 };
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
 use vtol_controllers::rate::{RateController, RateParams};
+use vtol_models::limits;
 
 const ANGULAR_VELOCITY_CMD: Vr = 0;
 const THRUST_ACCEL_CMD: Vr = 3;
@@ -42,21 +44,21 @@ impl Unit for RateLoop {
             "rate_controller",
             "Low-level rate controller (Lu et al. 2023, sec. 8.1): PID per body axis at 400 Hz, thr = k_T a_T, X mixing into four motor commands",
         )
-        .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").input().vector(3).components(XYZ).describe("Commanded body rates (from the MPC)"))
-        .var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").input().start(9.81).describe("Commanded thrust acceleration a_T (from the MPC)"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).components(XYZ).describe("Measured body rates (gyro)"))
+        .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Commanded body rates (from the MPC)"))
+        .var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").input().start(9.81).range(&limits::ACCELERATION).describe("Commanded thrust acceleration a_T (from the MPC)"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Measured body rates (gyro)"))
         .var(real("motor_command", MOTOR_COMMAND, "1").discrete_output().vector(4).depends_on(inputs.clone()).describe("Throttle of each motor, 0..1"))
         .var(real("torque_cmd", TORQUE_CMD, "1").discrete_output().vector(3).components(XYZ).depends_on(inputs.clone()).describe("Normalized torque of the PID loops, -1..1"))
         .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs).describe("The mixer had to scale torque or move the thrust to keep the motors in 0..1"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(p.sample_period).min(1e-6).describe("Sample period (400 Hz nominal, 1 kHz ideal)"))
-        .var(real("kp", KP, "s/rad").parameter().starts(&p.kp).components(XYZ).describe("Proportional gains, normalized torque per rad/s"))
-        .var(real("ki", KI, "1/rad").parameter().starts(&p.ki).components(XYZ).describe("Integral gains, normalized torque per rad"))
-        .var(real("kd", KD, "s2/rad").parameter().starts(&p.kd).components(XYZ).describe("Derivative gains (on the measurement), normalized torque per rad/s2"))
-        .var(real("setpoint_weight", SETPOINT_WEIGHT, "1").parameter().starts(&p.setpoint_weight).components(XYZ).describe("Command prefilter weight b of (b s + z)/(s + z); 1 = plain PID"))
-        .var(real("d_filter", D_FILTER, "s").parameter().start(p.d_filter).min(0.0).describe("Time constant of the derivative filter"))
-        .var(real("integrator_limit", INTEGRATOR_LIMIT, "1").parameter().starts(&p.integrator_limit).components(XYZ).describe("Bound on each integrator, normalized torque"))
-        .var(real("max_torque", MAX_TORQUE, "N.m").parameter().starts(&p.max_torque).components(XYZ).describe("Torque per unit normalized torque (the authority at hover thrust)"))
-        .var(real("hover_throttle", HOVER_THROTTLE, "1").parameter().start(p.hover_throttle).min(0.0).max(1.0).describe("Throttle at hover thr_h (Hong Hu: 0.43); k_T = thr_h / 9.81"));
+        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(p.sample_period).range(&limits::SAMPLE_PERIOD).describe("Sample period (400 Hz nominal, 1 kHz ideal)"))
+        .var(real("kp", KP, "s/rad").parameter().starts(&p.kp).range(&RateParams::KP).components(XYZ).describe("Proportional gains, normalized torque per rad/s"))
+        .var(real("ki", KI, "1/rad").parameter().starts(&p.ki).range(&RateParams::KI).components(XYZ).describe("Integral gains, normalized torque per rad"))
+        .var(real("kd", KD, "s2/rad").parameter().starts(&p.kd).range(&RateParams::KD).components(XYZ).describe("Derivative gains (on the measurement), normalized torque per rad/s2"))
+        .var(real("setpoint_weight", SETPOINT_WEIGHT, "1").parameter().starts(&p.setpoint_weight).range(&RateParams::SETPOINT_WEIGHT).components(XYZ).describe("Command prefilter weight b of (b s + z)/(s + z); 1 = plain PID"))
+        .var(real("d_filter", D_FILTER, "s").parameter().start(p.d_filter).range(&RateParams::D_FILTER).describe("Time constant of the derivative filter (0 = unfiltered)"))
+        .var(real("integrator_limit", INTEGRATOR_LIMIT, "1").parameter().starts(&p.integrator_limit).range(&RateParams::INTEGRATOR_LIMIT).components(XYZ).describe("Bound on each integrator, normalized torque"))
+        .var(real("max_torque", MAX_TORQUE, "N.m").parameter().starts(&p.max_torque).range(&RateParams::MAX_TORQUE).components(XYZ).describe("Torque per unit normalized torque (the authority at hover thrust)"))
+        .var(real("hover_throttle", HOVER_THROTTLE, "1").parameter().start(p.hover_throttle).range(&RateParams::HOVER_THROTTLE).describe("Throttle at hover thr_h (Hong Hu: 0.43); k_T = thr_h / 9.81"));
         unit_params::propulsion::declare(info, PROPULSION)
     }
 

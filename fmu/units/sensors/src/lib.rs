@@ -8,6 +8,8 @@ use fmu_export::{
 };
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
+use vtol_models::limits;
 use vtol_models::rigid_body::RigidBodyState;
 use vtol_models::sensors::{Sensor, SensorParams};
 
@@ -40,21 +42,21 @@ impl Unit for Sensors {
         let inputs: Vec<Vr> = (POSITION..ANGULAR_VELOCITY + 3).collect();
         let hover = std::f64::consts::FRAC_1_SQRT_2;
         ModelInfo::new("sensors", "State measurement for the controllers: sampled, with seeded Gaussian noise")
-            .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).components(NED).describe("True position, world NED"))
-            .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("True velocity, world NED"))
-            .var(real("attitude", ATTITUDE, "1").input().starts(&[hover, 0.0, hover, 0.0]).components(WXYZ).describe("True attitude quaternion (w, x, y, z), body to world"))
-            .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).components(XYZ).describe("True body angular velocity"))
+            .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).range(&limits::POSITION).components(NED).describe("True position, world NED"))
+            .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("True velocity, world NED"))
+            .var(real("attitude", ATTITUDE, "1").input().starts(&[hover, 0.0, hover, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("True attitude quaternion (w, x, y, z), body to world"))
+            .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("True body angular velocity"))
             .var(real("position_measured", OUT, "m").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe("Measured position"))
             .var(real("velocity_measured", OUT + 3, "m/s").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe("Measured velocity"))
             .var(real("attitude_measured", OUT + 6, "1").discrete_output().vector(4).components(WXYZ).depends_on(inputs.clone()).describe("Measured attitude q Exp(n), unit quaternion"))
             .var(real("angular_velocity_measured", OUT + 10, "rad/s").discrete_output().vector(3).components(XYZ).depends_on(inputs).describe("Measured body rates"))
-            .var(real("position_std", POSITION_STD, "m").parameter().start(0.0).min(0.0).describe("Position noise sigma per axis (nominal profile 0.02)"))
-            .var(real("velocity_std", VELOCITY_STD, "m/s").parameter().start(0.0).min(0.0).describe("Velocity noise sigma per axis (nominal 0.05)"))
-            .var(real("attitude_std", ATTITUDE_STD, "rad").parameter().start(0.0).min(0.0).display_unit("deg").describe("Attitude noise sigma per body axis (nominal 0.5 deg)"))
-            .var(real("angular_velocity_std", ANGULAR_VELOCITY_STD, "rad/s").parameter().start(0.0).min(0.0).display_unit("deg/s").describe("Body-rate noise sigma per axis (nominal 0.5 deg/s)"))
-            .var(integer("seed", SEED, 1).min(0.0).describe("Noise seed: same seed, same noise"))
-            .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).min(1e-6).describe("Sample period of the measurement"))
-            .var(real("correlation_time", CORRELATION_TIME, "s").parameter().start(0.0).min(0.0).describe("Correlation time of the noise (first-order Gauss-Markov, the error of a state estimate); 0 = white"))
+            .var(real("position_std", POSITION_STD, "m").parameter().start(0.0).range(&limits::NOISE_STD).describe("Position noise sigma per axis (nominal profile 0.02)"))
+            .var(real("velocity_std", VELOCITY_STD, "m/s").parameter().start(0.0).range(&limits::NOISE_STD).describe("Velocity noise sigma per axis (nominal 0.05)"))
+            .var(real("attitude_std", ATTITUDE_STD, "rad").parameter().start(0.0).range(&limits::NOISE_STD).display_unit("deg").describe("Attitude noise sigma per body axis (nominal 0.5 deg)"))
+            .var(real("angular_velocity_std", ANGULAR_VELOCITY_STD, "rad/s").parameter().start(0.0).range(&limits::NOISE_STD).display_unit("deg/s").describe("Body-rate noise sigma per axis (nominal 0.5 deg/s)"))
+            .var(integer("seed", SEED, 1).min(0.0).max(i32::MAX.into()).describe("Noise seed: same seed, same noise"))
+            .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).range(&limits::SAMPLE_PERIOD).describe("Sample period of the measurement"))
+            .var(real("correlation_time", CORRELATION_TIME, "s").parameter().start(0.0).range(&limits::FILTER_TIME_CONSTANT).describe("Correlation time of the noise (first-order Gauss-Markov, the error of a state estimate); 0 = white"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {

@@ -4,6 +4,8 @@
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
+use vtol_models::limits;
 use vtol_models::tailsitter_aero::TailsitterAero;
 
 const VELOCITY: Vr = 0;
@@ -37,10 +39,10 @@ impl Unit for Aero {
             "tailsitter_aero",
             "Tail-sitter aerodynamics over the full +-180 deg envelope (Lu et al. 2023, eq. (3)-(11)); coefficients from a CSV table",
         )
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).components(NED).describe("Vehicle velocity v, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[hover, 0.0, hover, 0.0]).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).components(XYZ).describe("Body angular velocity (rate damping)"))
-        .var(real("wind", WIND, "m/s").input().vector(3).components(NED).describe("Wind velocity w, world NED (v_a = v - w, eq. (8))"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Vehicle velocity v, world NED"))
+        .var(real("attitude", ATTITUDE, "1").input().starts(&[hover, 0.0, hover, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Body angular velocity (rate damping)"))
+        .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind velocity w, world NED (v_a = v - w, eq. (8))"))
         .var(real("aero_force", AERO_FORCE, "N").output().vector(3).components(XYZ).depends_on(inputs()).describe("Aerodynamic force f_a, body frame, eq. (3)/(6)"))
         .var(real("aero_moment", AERO_MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(inputs()).describe("Aerodynamic moment M_a = (L, M, N), body frame, eq. (4)-(5)"))
         .var(real("airspeed", AIRSPEED, "m/s").output().depends_on((VELOCITY..VELOCITY + 3).chain(WIND..WIND + 3)).describe("Airspeed V = |v - w|, eq. (9)"))

@@ -8,8 +8,9 @@
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use vtol_models::honghu;
+use unit_params::Ranged;
 use vtol_models::rigid_body::{self, BodyWrench, RigidBodyParams};
+use vtol_models::{honghu, limits};
 
 const THRUST: Vr = 0;
 const TORQUE: Vr = 1;
@@ -50,14 +51,14 @@ impl Unit for Dynamics {
             "tailsitter_dynamics",
             "Tail-sitter rigid-body dynamics on SO(3) (Lu et al. 2023, eq. (1)); NED world, FRD body",
         )
-        .var(real("thrust", THRUST, "N").input().start(honghu::MASS * g).describe("Total rotor thrust along the body x axis (nose)"))
-        .var(real("torque", TORQUE, "N.m").input().vector(3).components(XYZ).describe("Actuator torque tau, body frame"))
-        .var(real("aero_force", AERO_FORCE, "N").input().vector(3).components(XYZ).describe("Aerodynamic force f_a, body frame"))
-        .var(real("aero_moment", AERO_MOMENT, "N.m").input().vector(3).components(XYZ).describe("Aerodynamic moment M_a, body frame"))
-        .var(real("position", POSITION, "m").state_output().starts(&[0.0, 0.0, -HOVER_ALTITUDE]).components(NED).depends_on(range(POSITION, 3)).nominal(10.0).describe("Position p, world NED; start value = initial position (default: hover 50 m above the origin, where the example trajectories start)"))
-        .var(real("velocity", VELOCITY, "m/s").state_output().vector(3).components(NED).depends_on(range(VELOCITY, 3)).nominal(10.0).describe("Velocity v, world NED; start value = initial velocity"))
-        .var(real("attitude", ATTITUDE, "1").state_output().starts(&[hover, 0.0, hover, 0.0]).components(WXYZ).depends_on(range(ATTITUDE, 4)).describe("Attitude quaternion (w, x, y, z), Hamilton, body to world; start value = initial attitude"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").state_output().vector(3).components(XYZ).depends_on(range(ANGULAR_VELOCITY, 3)).display_unit("deg/s").describe("Body angular velocity omega, body frame; start value = initial rate"))
+        .var(real("thrust", THRUST, "N").input().start(honghu::MASS * g).range(&limits::FORCE).describe("Total rotor thrust along the body x axis (nose)"))
+        .var(real("torque", TORQUE, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("Actuator torque tau, body frame"))
+        .var(real("aero_force", AERO_FORCE, "N").input().vector(3).range(&limits::FORCE).components(XYZ).describe("Aerodynamic force f_a, body frame"))
+        .var(real("aero_moment", AERO_MOMENT, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("Aerodynamic moment M_a, body frame"))
+        .var(real("position", POSITION, "m").state_output().starts(&[0.0, 0.0, -HOVER_ALTITUDE]).range(&limits::POSITION).components(NED).depends_on(range(POSITION, 3)).nominal(10.0).describe("Position p, world NED; start value = initial position (default: hover 50 m above the origin, where the example trajectories start)"))
+        .var(real("velocity", VELOCITY, "m/s").state_output().vector(3).range(&limits::VELOCITY).components(NED).depends_on(range(VELOCITY, 3)).nominal(10.0).describe("Velocity v, world NED; start value = initial velocity"))
+        .var(real("attitude", ATTITUDE, "1").state_output().starts(&[hover, 0.0, hover, 0.0]).range(&limits::QUATERNION).components(WXYZ).depends_on(range(ATTITUDE, 4)).describe("Attitude quaternion (w, x, y, z), Hamilton, body to world; start value = initial attitude"))
+        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").state_output().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).depends_on(range(ANGULAR_VELOCITY, 3)).display_unit("deg/s").describe("Body angular velocity omega, body frame; start value = initial rate"))
         .var(real("specific_force", SPECIFIC_FORCE, "m/s2").output().vector(3).components(XYZ).depends_on([THRUST].into_iter().chain(range(AERO_FORCE, 3))).describe("Specific force (thrust e1 + f_a)/m, body frame: what an accelerometer reads"))
         .var(real("der(position)", DERIVATIVES, "m/s").derivative_of(POSITION).vector(3).components(NED).depends_on(range(VELOCITY, 3)).describe("Time derivative of position, eq. (1a)"))
         .var(real("der(velocity)", DERIVATIVES + 3, "m/s2").derivative_of(VELOCITY).vector(3).components(NED).depends_on([THRUST].into_iter().chain(range(AERO_FORCE, 3)).chain(range(ATTITUDE, 4))).describe("Time derivative of velocity, eq. (1b)"))

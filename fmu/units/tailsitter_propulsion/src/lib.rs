@@ -4,8 +4,9 @@
 
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, real};
 use serde::{Deserialize, Serialize};
-use vtol_models::honghu;
+use unit_params::Ranged;
 use vtol_models::propulsion::{self, PropulsionParams};
+use vtol_models::{honghu, limits};
 
 const MOTOR_COMMAND: Vr = 0;
 const ROTOR_SPEED: Vr = 10;
@@ -30,7 +31,7 @@ impl Unit for Propulsion {
             "Tail-sitter propulsion: four motors (first-order lag), propellers T = k_f w^2, Q = k_m w^2, thrust along x_b and torque about the centre of mass",
         )
         .var(real("motor_command", MOTOR_COMMAND, "1").input().starts(&[honghu::HOVER_THROTTLE; 4]).describe("Throttle of each motor, 0..1 (clamped; steady-state thrust is linear in it)"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").state_output().starts(&hover).depends_on(speeds()).display_unit("rpm").nominal(500.0).describe("Rotor speed; start value = initial speed (default: hover)"))
+        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").state_output().starts(&hover).range(&limits::ROTOR_SPEED).depends_on(speeds()).display_unit("rpm").nominal(500.0).describe("Rotor speed; start value = initial speed (default: hover)"))
         .var(real("thrust", THRUST, "N").output().depends_on(speeds()).describe("Total thrust along the body x axis"))
         .var(real("torque", TORQUE, "N.m").output().vector(3).components(&["x", "y", "z"]).depends_on(speeds()).describe("Propulsion torque about the centre of mass, body frame"))
         .var(real("der(rotor_speed)", DERIVATIVES, "rad/s2").derivative_of(ROTOR_SPEED).vector(4).depends_on(speeds().chain(MOTOR_COMMAND..MOTOR_COMMAND + 4)).describe("Rotor acceleration (w_max sqrt(u) - w)/tau_m"))

@@ -6,6 +6,8 @@
 use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, integer, real};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
+use unit_params::Ranged;
+use vtol_models::limits;
 use vtol_models::wind::{WindField, WindParams};
 
 const POSITION: Vr = 0;
@@ -33,16 +35,16 @@ impl Unit for Wind {
             "wind",
             "Wind velocity at the vehicle: mean wind + Dryden turbulence (MIL-F-8785C, low altitude) + 1-cosine gust, world NED",
         )
-        .var(real("position", POSITION, "m").input().vector(3).components(NED).describe("Vehicle position, world NED (altitude = -position[3] sets the turbulence scale)"))
+        .var(real("position", POSITION, "m").input().vector(3).range(&limits::POSITION).components(NED).describe("Vehicle position, world NED (altitude = -position[3] sets the turbulence scale)"))
         .var(real("wind", WIND, "m/s").output().vector(3).components(NED).depends_on(POSITION..POSITION + 3).describe("Wind velocity w, world NED"))
-        .var(real("mean_wind", MEAN_WIND, "m/s").parameter().vector(3).components(NED).describe("Mean (steady) wind velocity, world NED"))
-        .var(real("turbulence_w20", TURBULENCE_W20, "m/s").parameter().start(d.turbulence_w20).min(0.0).describe("Wind speed at 20 ft setting the turbulence intensity (MIL-F-8785C: light 7.7, moderate 15.4, severe 23.2 m/s); 0 = no turbulence"))
-        .var(real("turbulence_airspeed", TURBULENCE_AIRSPEED, "m/s").parameter().start(d.turbulence_airspeed).min(0.0).describe("Nominal airspeed V converting the Dryden spatial spectra to time (frozen turbulence)"))
-        .var(integer("seed", SEED, d.seed as i32).min(0.0).describe("Seed of the turbulence phases: same seed, same wind"))
+        .var(real("mean_wind", MEAN_WIND, "m/s").parameter().vector(3).range(&limits::WIND).components(NED).describe("Mean (steady) wind velocity, world NED"))
+        .var(real("turbulence_w20", TURBULENCE_W20, "m/s").parameter().start(d.turbulence_w20).range(&limits::TURBULENCE_W20).describe("Wind speed at 20 ft setting the turbulence intensity (MIL-F-8785C: light 7.7, moderate 15.4, severe 23.2 m/s); 0 = no turbulence; at most 50 (the turbulence power grows as W20^2)"))
+        .var(real("turbulence_airspeed", TURBULENCE_AIRSPEED, "m/s").parameter().start(d.turbulence_airspeed).range(&limits::TURBULENCE_AIRSPEED).describe("Nominal airspeed V converting the Dryden spatial spectra to time (frozen turbulence)"))
+        .var(integer("seed", SEED, d.seed as i32).min(0.0).max(i32::MAX.into()).describe("Seed of the turbulence phases: same seed, same wind"))
         .var(integer("components", COMPONENTS, d.components as i32).min(1.0).max(1024.0).describe("Sinusoids per axis in the turbulence sum"))
-        .var(real("gust_amplitude", GUST_AMPLITUDE, "m/s").parameter().vector(3).components(NED).describe("Peak of the 1-cosine gust, world NED"))
-        .var(real("gust_start", GUST_START, "s").parameter().start(d.gust_start).describe("Time the gust begins"))
-        .var(real("gust_duration", GUST_DURATION, "s").parameter().start(d.gust_duration).min(0.0).describe("Length of the gust (0 = no gust)"))
+        .var(real("gust_amplitude", GUST_AMPLITUDE, "m/s").parameter().vector(3).range(&limits::WIND).components(NED).describe("Peak of the 1-cosine gust, world NED"))
+        .var(real("gust_start", GUST_START, "s").parameter().start(d.gust_start).range(&limits::TIME).describe("Time the gust begins"))
+        .var(real("gust_duration", GUST_DURATION, "s").parameter().start(d.gust_duration).range(&limits::DURATION).describe("Length of the gust (0 = no gust)"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
