@@ -7,7 +7,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
-use crate::honghu;
+use crate::{honghu, limits};
 
 mod envelope;
 mod spline;
@@ -24,9 +24,14 @@ pub const HONGHU_TABLE_CSV: &str = include_str!("../data/honghu_aero.csv");
 /// Errors of the aerodynamic model: a table that does not parse or a parameter out of range.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum AeroError {
-    /// A coefficient CSV problem, with the 1-based line it is on.
-    #[error("aero coefficient table, line {line}: {message}")]
-    Csv { line: usize, message: String },
+    /// A coefficient CSV problem at a 1-based line and column: what was expected there. The
+    /// message never quotes the file (only numbers that parsed).
+    #[error("aero coefficient table, line {line}, column {column}: expected {expected}")]
+    Csv {
+        line: usize,
+        column: usize,
+        expected: String,
+    },
     /// A coefficient grid problem (grid built without CSV, e.g. deserialized).
     #[error("aero coefficient table: {0}")]
     Grid(String),
@@ -35,7 +40,7 @@ pub enum AeroError {
     Parameter {
         name: &'static str,
         value: f64,
-        reason: &'static str,
+        reason: String,
     },
 }
 
@@ -140,40 +145,47 @@ impl AeroParams {
         }
     }
 
-    /// Checks that geometry and density are finite and > 0 and the damping finite and ≤ 0.
+    /// Checks each field against its physical range: `air_density` in
+    /// [`limits::AIR_DENSITY`], `wing_area` in [`limits::AREA`], `mean_chord` and `span` in
+    /// [`limits::LENGTH`], the damping derivatives in [`limits::DAMPING_DERIVATIVE`] (≤ 0).
     pub fn validate(&self) -> Result<(), AeroError> {
-        let positive = [
-            ("air_density", self.air_density),
-            ("wing_area", self.wing_area),
-            ("mean_chord", self.mean_chord),
-            ("span", self.span),
+        let fields = [
+            ("air_density", self.air_density, &limits::AIR_DENSITY),
+            ("wing_area", self.wing_area, &limits::AREA),
+            ("mean_chord", self.mean_chord, &limits::LENGTH),
+            ("span", self.span, &limits::LENGTH),
+            (
+                "roll_damping",
+                self.roll_damping,
+                &limits::DAMPING_DERIVATIVE,
+            ),
+            (
+                "pitch_damping",
+                self.pitch_damping,
+                &limits::DAMPING_DERIVATIVE,
+            ),
+            ("yaw_damping", self.yaw_damping, &limits::DAMPING_DERIVATIVE),
         ];
-        for (name, value) in positive {
-            if !(value.is_finite() && value > 0.0) {
-                return Err(AeroError::Parameter {
-                    name,
-                    value,
-                    reason: "must be finite and > 0",
-                });
-            }
-        }
-        let damping = [
-            ("roll_damping", self.roll_damping),
-            ("pitch_damping", self.pitch_damping),
-            ("yaw_damping", self.yaw_damping),
-        ];
-        for (name, value) in damping {
-            if !(value.is_finite() && value <= 0.0) {
-                return Err(AeroError::Parameter {
-                    name,
-                    value,
-                    reason: "must be finite and <= 0 (a damping derivative)",
-                });
-            }
+        for (name, value, range) in fields {
+            limits::check(value, range, "").map_err(|reason| AeroError::Parameter {
+                name,
+                value,
+                reason,
+            })?;
         }
         Ok(())
     }
 }
+
+/// Below this airspeed (m/s) the angle of attack and the sideslip are defined as 0.
+///
+/// At hover the airspeed is rounding noise (~1e-16 m/s from an integrator), whose direction,
+/// and so `atan2`, is arbitrary: α flipped between −π and +1e-16 from one master to the next.
+/// Nothing physical depends on the angles there: the force is ∝ V², ½ρV²S = 8.5e-8 N per unit
+/// coefficient at 1e-3 m/s (Hong Hu, sea level), 4e-9 of the weight. The threshold is far above
+/// rounding noise and far below any airspeed the controllers act on (the flatness transform's
+/// low-airspeed branch starts at 0.5 m/s, the nominal velocity noise is 5 cm/s).
+pub const ANGLE_MIN_AIRSPEED: f64 = 1e-3;
 
 /// Airspeed and aerodynamic angles (eq. (8)–(9)).
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -182,14 +194,14 @@ pub struct AirData {
     pub airspeed_body: Vector3<f64>,
     /// Airspeed V = ‖v_a‖, m/s.
     pub airspeed: f64,
-    /// Angle of attack α = atan2(v_z^B, v_x^B) ∈ (−π, π], rad.
+    /// Angle of attack α = atan2(v_z^B, v_x^B) ∈ (−π, π], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
     pub angle_of_attack: f64,
-    /// Sideslip β = asin(v_y^B / V) ∈ [−π/2, π/2], rad.
+    /// Sideslip β = asin(v_y^B / V) ∈ [−π/2, π/2], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
     pub sideslip: f64,
 }
 
 /// Eq. (8)–(9) from world velocity and wind (NED) and the body-to-world attitude. α uses the
-/// full atan2 range; at V = 0, α = β = 0 (never NaN for finite inputs).
+/// full atan2 range; below [`ANGLE_MIN_AIRSPEED`] (and for a NaN airspeed) α = β = 0.
 pub fn air_data(
     velocity: &Vector3<f64>,
     attitude: &UnitQuaternion<f64>,
@@ -197,7 +209,7 @@ pub fn air_data(
 ) -> AirData {
     let airspeed_body = attitude.inverse_transform_vector(&(velocity - wind));
     let airspeed = airspeed_body.norm();
-    let (angle_of_attack, sideslip) = if airspeed > 0.0 {
+    let (angle_of_attack, sideslip) = if airspeed >= ANGLE_MIN_AIRSPEED {
         (
             airspeed_body.z.atan2(airspeed_body.x),
             (airspeed_body.y / airspeed).clamp(-1.0, 1.0).asin(),
@@ -249,7 +261,10 @@ impl TailsitterAero {
     /// body x–z plane, side force along `y_b`).
     /// `M_a = ½ρV²S [b C_l, c̄ C_m, b C_n] + ½ρVS [b²/2 C_lp p, c̄²/2 C_mq q, b²/2 C_nr r]`:
     /// roll and yaw referenced to the span as in Etkin & Reid (the paper's eq. (5) writes c̄
-    /// for all three). At V = 0 force and moment are exactly zero.
+    /// for all three). The coefficients are taken at the angles of [`air_data`], so below
+    /// [`ANGLE_MIN_AIRSPEED`] at (0, 0): the loads there are deterministic and tend to 0 with
+    /// V (the static part jumps by at most ½ρV²S·ΔC ≈ 2e-7 N at the threshold). At V = 0 force
+    /// and moment are exactly zero.
     pub fn evaluate(
         &self,
         velocity: &Vector3<f64>,

@@ -4,15 +4,78 @@
 //! A plain library (no `fmi2*` symbols): each block declares its variables from a base value
 //! reference and reads them back into the model type.
 
+use fmu_export::model::Builder;
 use fmu_export::{Error, ModelInfo, Setup, Values, Vr, real, string};
 use nalgebra::{Matrix3, Vector3};
-use vtol_controllers::trajectory::Trajectory;
+use vtol_controllers::trajectory::{Trajectory, TrajectoryError};
 use vtol_models::honghu;
+use vtol_models::limits::{self, Range};
 use vtol_models::propulsion::PropulsionParams;
 use vtol_models::rigid_body::RigidBodyParams;
-use vtol_models::tailsitter_aero::{AeroParams, AeroTable, TailsitterAero};
+use vtol_models::tailsitter_aero::{AeroError, AeroParams, AeroTable, TailsitterAero};
 
 const NED: &[&str] = &["north", "east", "down"];
+
+/// Declares a variable's physical range: `min`/`max` in modelDescription.xml, which the export
+/// layer checks at every set, from a range of `vtol_models::limits` (the one the model's own
+/// validation accepts) or of a controller.
+pub trait Ranged {
+    fn range(self, range: &Range) -> Self;
+}
+
+impl Ranged for Builder {
+    fn range(self, range: &Range) -> Self {
+        self.min(*range.start()).max(*range.end())
+    }
+}
+
+/// Largest file a unit reads (a coefficient table, a trajectory), bytes. The shipped ones are
+/// ≤ 200 kB and a 1° × 1° table over the whole envelope ~6 MB; the bound keeps a wrong path
+/// (`/dev/zero`, a disk image) from exhausting memory or never ending.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
+
+/// `<parameter>: <file>:<line>:<column>: expected <what>`, the form of every error in the
+/// contents of a file (which is never quoted).
+fn file_error(
+    parameter: &str,
+    path: &std::path::Path,
+    line: usize,
+    column: usize,
+    expected: &str,
+) -> Error {
+    Error::new(format!(
+        "{parameter}: {}:{line}:{column}: expected {expected}",
+        path.display()
+    ))
+}
+
+/// The text of the file `parameter` names: at most [`MAX_FILE_BYTES`], UTF-8 (a binary file
+/// is reported at the line and column of its first invalid byte, without its content).
+pub fn read_text(parameter: &str, path: &std::path::Path) -> Result<String, Error> {
+    use std::io::Read as _;
+    let io = |e: std::io::Error| Error::new(format!("{parameter} '{}': {e}", path.display()));
+    let mut bytes = Vec::new();
+    std::fs::File::open(path)
+        .map_err(io)?
+        .take(MAX_FILE_BYTES + 1)
+        .read_to_end(&mut bytes)
+        .map_err(io)?;
+    if bytes.len() as u64 > MAX_FILE_BYTES {
+        return Err(Error::new(format!(
+            "{parameter} '{}': expected a file of at most {} MiB",
+            path.display(),
+            MAX_FILE_BYTES >> 20
+        )));
+    }
+    String::from_utf8(bytes).map_err(|e| {
+        let valid = &e.as_bytes()[..e.utf8_error().valid_up_to()];
+        // Valid UTF-8 up to here, so the column counts characters.
+        let text = std::str::from_utf8(valid).unwrap_or_default();
+        let line = text.matches('\n').count() + 1;
+        let column = text.rsplit('\n').next().map_or(0, |l| l.chars().count()) + 1;
+        file_error(parameter, path, line, column, "UTF-8 text")
+    })
+}
 
 /// Mass properties and gravity of Lu et al. eq. (1): `mass`, `inertia[3]`,
 /// `inertia_products[3]`, `gravity[3]` at `base`, `base+1`, `base+4`, `base+7`.
@@ -20,10 +83,10 @@ pub mod rigid_body {
     use super::*;
 
     pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
-        info.var(real("mass", base, "kg").parameter().start(honghu::MASS).min(1e-6).describe("Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)"))
-            .var(real("inertia", base + 1, "kg.m2").parameter().starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ]).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia, body frame (estimated from the geometry, models/src/honghu.rs)"))
-            .var(real("inertia_products", base + 4, "kg.m2").parameter().vector(3).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]])"))
-            .var(real("gravity", base + 7, "m/s2").parameter().starts(&[0.0, 0.0, honghu::GRAVITY]).components(NED).describe("Gravity vector g, world NED"))
+        info.var(real("mass", base, "kg").parameter().start(honghu::MASS).range(&limits::MASS).describe("Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)"))
+            .var(real("inertia", base + 1, "kg.m2").parameter().starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia, body frame (estimated from the geometry, models/src/honghu.rs)"))
+            .var(real("inertia_products", base + 4, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]; J must be positive definite)"))
+            .var(real("gravity", base + 7, "m/s2").parameter().starts(&[0.0, 0.0, honghu::GRAVITY]).range(&limits::GRAVITY).components(NED).describe("Gravity vector g, world NED"))
     }
 
     /// The validated parameters; an error names the offending one.
@@ -49,15 +112,15 @@ pub mod aero {
 
     pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
         let p = AeroParams::honghu();
-        info.var(real("air_density", base, "kg/m3").parameter().start(p.air_density).min(0.0).describe("Air density rho (ISA sea level 1.225)"))
-            .var(real("wing_area", base + 1, "m2").parameter().start(p.wing_area).min(0.0).describe("Reference (wing) area S"))
-            .var(real("mean_chord", base + 2, "m").parameter().start(p.mean_chord).min(0.0).describe("Mean aerodynamic chord c (pitch reference length)"))
-            .var(real("span", base + 3, "m").parameter().start(p.span).min(0.0).describe("Wing span b (roll and yaw reference length)"))
-            .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).describe("Roll damping derivative C_lp (per unit p b / 2V)"))
-            .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).describe("Pitch damping derivative C_mq (per unit q c / 2V)"))
-            .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).describe("Yaw damping derivative C_nr (per unit r b / 2V)"))
-            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)"))
-            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).min(0.0).describe("Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)"))
+        info.var(real("air_density", base, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225)"))
+            .var(real("wing_area", base + 1, "m2").parameter().start(p.wing_area).range(&limits::AREA).describe("Reference (wing) area S"))
+            .var(real("mean_chord", base + 2, "m").parameter().start(p.mean_chord).range(&limits::LENGTH).describe("Mean aerodynamic chord c (pitch reference length)"))
+            .var(real("span", base + 3, "m").parameter().start(p.span).range(&limits::LENGTH).describe("Wing span b (roll and yaw reference length)"))
+            .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).range(&limits::DAMPING_DERIVATIVE).describe("Roll damping derivative C_lp (per unit p b / 2V), <= 0"))
+            .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).range(&limits::DAMPING_DERIVATIVE).describe("Pitch damping derivative C_mq (per unit q c / 2V), <= 0"))
+            .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).range(&limits::DAMPING_DERIVATIVE).describe("Yaw damping derivative C_nr (per unit r b / 2V), <= 0"))
+            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)"))
+            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)"))
             .var(string("coefficient_table", base + 10, DEFAULT_TABLE).describe("Coefficient table CSV (alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn): a file in resources/, an absolute path or a file:// URI"))
             .resource(DEFAULT_TABLE, vtol_models::tailsitter_aero::HONGHU_TABLE_CSV.as_bytes())
     }
@@ -76,10 +139,15 @@ pub mod aero {
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
         let path = setup.resolve_file("coefficient_table", v.string(base + 10))?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
-        let table = AeroTable::from_csv(&text)
-            .map_err(|e| Error::new(format!("coefficient_table '{}': {e}", path.display())))?;
+        let text = read_text("coefficient_table", &path)?;
+        let table = AeroTable::from_csv(&text).map_err(|e| match e {
+            AeroError::Csv {
+                line,
+                column,
+                expected,
+            } => file_error("coefficient_table", &path, line, column, &expected),
+            other => Error::new(format!("coefficient_table '{}': {other}", path.display())),
+        })?;
         let (lift, drag) = (v.real(base + 7), v.real(base + 8));
         let table = if (lift, drag) == (1.0, 1.0) {
             table
@@ -186,10 +254,15 @@ pub mod trajectory {
     /// Read and parse the file; errors name the file and what is wrong in it.
     pub fn load(setup: &Setup<'_>, vr: Vr) -> Result<Trajectory, Error> {
         let path = setup.resolve_file("trajectory_file", setup.values.string(vr))?;
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| Error::new(format!("trajectory_file '{}': {e}", path.display())))?;
-        Trajectory::from_json(&text)
-            .map_err(|e| Error::new(format!("trajectory_file '{}': {e}", path.display())))
+        let text = read_text("trajectory_file", &path)?;
+        Trajectory::from_json(&text).map_err(|e| match e {
+            TrajectoryError::Json {
+                line,
+                column,
+                expected,
+            } => file_error("trajectory_file", &path, line, column, &expected),
+            other => Error::new(format!("trajectory_file '{}': {other}", path.display())),
+        })
     }
 }
 
@@ -210,14 +283,14 @@ pub mod propulsion {
             real("time_constant", base, "s")
                 .parameter()
                 .start(p.time_constant)
-                .min(1e-6)
-                .describe("Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms)"),
+                .range(&limits::MOTOR_TIME_CONSTANT)
+                .describe("Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms); at least 1 ms, the Co-Simulation substep, for which RK4 is stable"),
         )
         .var(
             real("max_rotor_speed", base + 1, "rad/s")
                 .parameter()
                 .start(p.max_rotor_speed)
-                .min(0.0)
+                .range(&limits::MAX_ROTOR_SPEED)
                 .display_unit("rpm")
                 .describe("Rotor speed at full throttle (steady state): thrust = T_max throttle"),
         )
@@ -225,14 +298,14 @@ pub mod propulsion {
             real("thrust_coefficient", base + 2, "N.s2")
                 .parameter()
                 .start(p.thrust_coefficient)
-                .min(0.0)
+                .range(&limits::THRUST_COEFFICIENT)
                 .describe("k_f in T = k_f w^2 (APC 13x10 static data), N s^2/rad^2"),
         )
         .var(
             real("torque_coefficient", base + 3, "N.m.s2")
                 .parameter()
                 .start(p.torque_coefficient)
-                .min(0.0)
+                .range(&limits::TORQUE_COEFFICIENT)
                 .describe("k_m in Q = k_m w^2 (APC 13x10 static data), N m s^2/rad^2"),
         )
         .var(
@@ -240,6 +313,7 @@ pub mod propulsion {
                 .parameter()
                 .matrix(4, 3)
                 .starts(&positions)
+                .range(&limits::OFFSET)
                 .components(&["x", "y", "z"])
                 .describe("Rotor hub positions from the centre of mass, body FRD (row = rotor)"),
         )
@@ -247,6 +321,8 @@ pub mod propulsion {
             real("spin", base + 16, "1")
                 .parameter()
                 .starts(&p.spin)
+                .min(-1.0)
+                .max(1.0)
                 .describe("Sign of each rotor's reaction torque along x_b (+1 or -1)"),
         )
     }
