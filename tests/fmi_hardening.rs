@@ -444,11 +444,13 @@ fn serialized_states_of_other_units_and_interfaces_are_refused() {
         for (s, src) in insts.iter().enumerate().filter(|(s, _)| *s != d) {
             let mut state: FmuState = std::ptr::null_mut();
             let status = dest.deserialize(&bytes[s], &mut state);
-            // Which part of the header is wrong (a unit of the other interface: either).
+            // Which part of the header is wrong (a unit of the other interface: either), in
+            // words or by the interfaces' names.
+            const INTERFACE: [&str; 3] = ["interface", "co-simulation", "model exchange"];
             let which: &[&str] = match (src.fmu.id == dest.fmu.id, src.kind == dest.kind) {
-                (true, _) => &["interface"],
+                (true, _) => &INTERFACE,
                 (false, true) => &["guid"],
-                (false, false) => &["guid", "interface"],
+                (false, false) => &["guid", INTERFACE[0], INTERFACE[1], INTERFACE[2]],
             };
             if status == OK {
                 let set = dest.set_fmu_state(state);
