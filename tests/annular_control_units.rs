@@ -122,18 +122,19 @@ fn hover_speed(p: &AnnularParams) -> f64 {
     (p.mass * p.gravity.z / (4.0 * hover_thrust_coefficient(p))).sqrt()
 }
 
-/// Set a Real parameter, initialize, and expect `exit_initialization_mode` to fail with an error
-/// naming `expect`.
+/// Set a Real parameter and expect it refused with an error naming `expect`: at once if it is
+/// outside the declared range, else by `exit_initialization_mode`.
 fn rejects(id: &str, param: &str, value: f64, expect: &str) {
     let imp = import(id);
     let name = format!("{id}_bad_{param}");
     let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
-    set1(&imp, &mut inst, param, value);
-    init(&mut inst);
-    assert!(
-        Common::exit_initialization_mode(&mut inst).is_err(),
-        "{id}: {param} = {value} accepted"
-    );
+    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
+        init(&mut inst);
+        assert!(
+            Common::exit_initialization_mode(&mut inst).is_err(),
+            "{id}: {param} = {value} accepted"
+        );
+    }
     let msgs = messages(&name);
     assert!(
         msgs.iter()
@@ -454,9 +455,7 @@ fn trajectory_circle_equals_the_library_and_is_the_section_5_circle() {
     );
     let mut bad = imp.instantiate_cs("traj_bad_circle", false, true).unwrap();
     set1(&imp, &mut bad, "circle_laps", 1.0);
-    set1(&imp, &mut bad, "circle_radius", 0.0);
-    init(&mut bad);
-    assert!(Common::exit_initialization_mode(&mut bad).is_err());
+    assert!(bad.set_real(&[vr(&imp, "circle_radius")], &[0.0]).is_err());
     assert!(
         messages("traj_bad_circle")
             .iter()
@@ -1220,7 +1219,12 @@ fn bad_parameters_fail_initialization_with_an_error_naming_them() {
     );
     rejects("annular_attitude_control", "k_tilt", 0.0, "k_tilt");
     rejects("annular_attitude_control", "k_twist", -1.0, "k_twist");
-    rejects("annular_attitude_control", "inertia[1]", -0.01, "inertia");
+    rejects(
+        "annular_attitude_control",
+        "inertia[1]",
+        -0.01,
+        "inertia[1]",
+    );
     rejects(
         "annular_attitude_control",
         "rate_damping[2]",
@@ -1261,12 +1265,13 @@ fn bad_parameters_fail_initialization_with_an_error_naming_them() {
             .any(|(_, m)| m.contains("'waypoint_count'"))
     );
 
-    // A rejected instance recovers once the parameter is fixed.
+    // A rejected instance recovers once the parameter is fixed (a product of inertia in its
+    // range that makes J indefinite).
     let imp = import("annular_attitude_control");
     let mut inst = imp.instantiate_cs("att_fix", false, true).unwrap();
-    set1(&imp, &mut inst, "k_tilt", 0.0);
+    set1(&imp, &mut inst, "inertia_products[1]", 1.0);
     init(&mut inst);
     assert!(Common::exit_initialization_mode(&mut inst).is_err());
-    set1(&imp, &mut inst, "k_tilt", 1.0);
-    Common::exit_initialization_mode(&mut inst).expect("usable after fixing k_tilt");
+    set1(&imp, &mut inst, "inertia_products[1]", 0.0);
+    Common::exit_initialization_mode(&mut inst).expect("usable after fixing the inertia");
 }

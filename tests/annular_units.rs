@@ -763,18 +763,19 @@ fn aero_units_read_a_zero_attitude_as_the_identity_with_a_warning() {
 // Parameters
 // ---------------------------------------------------------------------------------------------
 
-/// Set a Real parameter, initialize, and expect `exit_initialization_mode` to fail with an error
-/// naming `expect`.
+/// Set a Real parameter and expect it refused with an error naming `expect`: at once if it is
+/// outside the declared range, else by `exit_initialization_mode`.
 fn rejects(id: &str, param: &str, value: f64, expect: &str) {
     let imp = import(id);
     let name = format!("{id}_bad_{param}");
     let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
-    set1(&imp, &mut inst, param, value);
-    init(&mut inst);
-    assert!(
-        Common::exit_initialization_mode(&mut inst).is_err(),
-        "{id}: {param} = {value} accepted"
-    );
+    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
+        init(&mut inst);
+        assert!(
+            Common::exit_initialization_mode(&mut inst).is_err(),
+            "{id}: {param} = {value} accepted"
+        );
+    }
     let msgs = messages(&name);
     assert!(
         msgs.iter()
@@ -823,18 +824,19 @@ fn bad_parameters_fail_initialization_with_an_error_naming_them() {
     let imp = import("annular_wing_aero");
     let mut inst = imp.instantiate_cs("wing_bad_custom", false, true).unwrap();
     inst.set_integer(&[vr(&imp, "wing")], &[2]).unwrap();
-    set1(&imp, &mut inst, "custom_wing.alpha_l1", 2.0);
+    // Each knot is in its declared range, but alpha_l0 < alpha_l1 does not hold.
+    set1(&imp, &mut inst, "custom_wing.alpha_l0", 0.9);
     init(&mut inst);
     assert!(Common::exit_initialization_mode(&mut inst).is_err());
     assert!(
         messages("wing_bad_custom")
             .iter()
-            .any(|(l, m)| *l == log::Level::Error && m.contains("'custom_wing.alpha_l1'")),
+            .any(|(l, m)| *l == log::Level::Error && m.contains("'custom_wing.alpha_l0'")),
         "{:?}",
         messages("wing_bad_custom")
     );
     // ... and fixing it recovers the instance.
-    set1(&imp, &mut inst, "custom_wing.alpha_l1", 0.8);
+    set1(&imp, &mut inst, "custom_wing.alpha_l0", 0.135);
     Common::exit_initialization_mode(&mut inst).expect("usable after fixing the parameter");
 
     // Out of the declared Integer range: refused when set, naming it.
@@ -846,12 +848,14 @@ fn bad_parameters_fail_initialization_with_an_error_naming_them() {
             .any(|(_, m)| m.contains("'wing'"))
     );
 
-    // The dynamics recovers too once the mass is fixed.
+    // The dynamics recovers too once the inertia is fixed (each moment in range, together
+    // violating J1 + J2 >= J3).
     let imp = import("annular_dynamics");
     let mut inst = imp.instantiate_cs("dyn_fix", false, true).unwrap();
-    set1(&imp, &mut inst, "mass", -1.0);
+    let jxx = AnnularParams::white().inertia[(0, 0)];
+    set1(&imp, &mut inst, "inertia[1]", 1.0);
     init(&mut inst);
     assert!(Common::exit_initialization_mode(&mut inst).is_err());
-    set1(&imp, &mut inst, "mass", 0.71);
-    Common::exit_initialization_mode(&mut inst).expect("usable after fixing the mass");
+    set1(&imp, &mut inst, "inertia[1]", jxx);
+    Common::exit_initialization_mode(&mut inst).expect("usable after fixing the inertia");
 }

@@ -200,16 +200,27 @@ fn mpc_fmu_without_a_preview_holds_hover_and_says_so() {
 }
 
 #[test]
-fn mpc_fmu_rejects_bad_weights_at_initialization() {
+fn mpc_fmu_rejects_bad_weights_and_bounds() {
     let imp = import("mpc");
+    // R must be > 0: refused when set (outside the declared range), by name.
     let mut inst = imp.instantiate_cs("mpc_badr", false, true).unwrap();
-    inst.set_real(&[vr(&imp, "r_diag[1]")], &[0.0]).unwrap();
-    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-    assert!(Common::exit_initialization_mode(&mut inst).is_err());
+    assert!(inst.set_real(&[vr(&imp, "r_diag[1]")], &[0.0]).is_err());
     let msgs = messages("mpc_badr");
     assert!(
         msgs.iter()
-            .any(|(l, m)| *l == log::Level::Error && m.contains("r_diag")),
+            .any(|(l, m)| *l == log::Level::Error && m.contains("'r_diag[1]'")),
+        "{msgs:?}"
+    );
+    // Bounds each in range but crossed: refused at initialization.
+    let mut inst = imp.instantiate_cs("mpc_badu", false, true).unwrap();
+    inst.set_real(&[vr(&imp, "thrust_accel_min")], &[30.0])
+        .unwrap();
+    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    assert!(Common::exit_initialization_mode(&mut inst).is_err());
+    let msgs = messages("mpc_badu");
+    assert!(
+        msgs.iter()
+            .any(|(l, m)| *l == log::Level::Error && m.contains("u_min < u_max")),
         "{msgs:?}"
     );
 }
