@@ -18,10 +18,8 @@
 
 use std::f64::consts::PI;
 
-use nalgebra::{
-    Matrix3, Matrix4, RealField, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector4,
-};
-use num_dual::{Dual64, DualNum, DualSVec64};
+use nalgebra::{Matrix3, Matrix4, Rotation3, SMatrix, SVector, UnitQuaternion, Vector3, Vector4};
+use num_dual::{Dual64, DualSVec64};
 use serde::{Deserialize, Serialize};
 use vtol_models::limits::{self, Range};
 use vtol_models::rigid_body::RigidBodyParams;
@@ -29,37 +27,13 @@ use vtol_models::tailsitter_aero::TailsitterAero;
 
 pub use crate::trajectory::FlatOutput;
 
-/// Scalar the generic core runs on: `f64`, `Dual64`, `DualSVec64<N>`, … (num-dual with its
-/// nalgebra feature).
-pub trait FlatScalar: DualNum<Primitive = f64> + RealField + Copy {}
-impl<T: DualNum<Primitive = f64> + RealField + Copy> FlatScalar for T {}
+mod alpha;
+mod blend;
+mod branch;
+mod core;
 
-#[inline(always)]
-fn sin_cos<T: FlatScalar>(x: T) -> (T, T) {
-    DualNum::sin_cos(&x)
-}
-#[inline(always)]
-fn sqrt<T: FlatScalar>(x: T) -> T {
-    DualNum::sqrt(&x)
-}
-/// atan2 with derivatives that stay finite at `x = 0` (num-dual's is `atan(y/x)`): rotate
-/// `(x, y)` by the f64 angle θ₀, then `θ₀ + atan(y′/x′)` with `x′ > 0`.
-#[inline(always)]
-fn atan2<T: FlatScalar>(y: T, x: T) -> T {
-    let t0 = y.re().atan2(x.re());
-    let (s0, c0) = t0.sin_cos();
-    let xr = x * c0 + y * s0;
-    let yr = y * c0 - x * s0;
-    DualNum::atan(&(yr / xr)) + t0
-}
-#[inline(always)]
-fn norm<T: FlatScalar>(v: &Vector3<T>) -> T {
-    sqrt(v.dot(v))
-}
-#[inline(always)]
-fn lift<T: FlatScalar>(v: &Vector3<f64>) -> Vector3<T> {
-    v.map(T::from)
-}
+pub use self::branch::AERO_CUTOFF;
+pub use self::core::FlatScalar;
 
 /// Parameters of the transform.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -77,11 +51,19 @@ pub struct FlatnessParams {
     /// Free-fall threshold on ‖v̇ − g‖ (singularity (34a)), m/s²: below it the transform
     /// returns [`FlatnessError::FreeFall`].
     pub min_specific_force: f64,
+    /// Width of the airspeed band above `v_min` over which `y_b` moves from the held rule
+    /// (36) to (17), m/s (0: the paper's switch at `v_min`). See *Where the branches meet* above.
+    pub v_blend: f64,
+    /// Width of the band of γ outside Γ (from γ_min to γ_min + `gamma_blend`) over which
+    /// `y_b` moves from (36) to (17), rad (0: the paper's switch at γ_min).
+    pub gamma_blend: f64,
 }
 
 impl FlatnessParams {
-    /// Hong Hu (`vtol_models::honghu`), v_min = 0.5 m/s, γ_min = 5°, free fall below
-    /// 1e-3·|g|.
+    /// Hong Hu (`vtol_models::honghu`), v_min = 0.5 m/s, γ_min = 5° (the paper's), free fall
+    /// below 1e-3·|g|, blend bands 0.5 m/s and 5° (regular (17) from 1 m/s and 10°): wide
+    /// enough that the turn of `y_b` across them stays a slow one, narrow enough that (1b)
+    /// with the plant's side force stays within 1e-2 m/s² (‖f_a‖/m ≤ 0.05 m/s² at 1 m/s).
     pub fn honghu() -> Self {
         use vtol_models::honghu;
         FlatnessParams {
@@ -91,6 +73,8 @@ impl FlatnessParams {
             v_min: 0.5,
             gamma_min: 5f64.to_radians(),
             min_specific_force: 1e-3 * honghu::GRAVITY,
+            v_blend: 0.5,
+            gamma_blend: 5f64.to_radians(),
         }
     }
 
@@ -99,6 +83,11 @@ impl FlatnessParams {
     pub const V_MIN: Range = 1e-3..=50.0;
     /// Range of `gamma_min`, rad: strictly inside (0, π/2).
     pub const GAMMA_MIN: Range = 1e-6..=(std::f64::consts::FRAC_PI_2 - 1e-6);
+    /// Range of `v_blend`, m/s: 0 (no band) up to the largest `v_min`.
+    pub const V_BLEND: Range = 0.0..=50.0;
+    /// Range of `gamma_blend`, rad: 0 (no band) up to π/2 (with `gamma_min + gamma_blend`
+    /// < π/2 checked by [`Flatness::new`]).
+    pub const GAMMA_BLEND: Range = 0.0..=std::f64::consts::FRAC_PI_2;
 }
 
 /// State carried between calls (Algorithm 1, lines 1, 19, 24).
@@ -147,6 +136,10 @@ pub enum Branch {
     LowAirspeed,
     /// `γ ∈ Γ`: `y_b` from (36), N and h from (41) (lines 12–15).
     GammaSingular,
+    /// Between the singular branches and the regular one (`v_min ≤ ‖v_a‖ < v_min + v_blend`
+    /// or γ within `gamma_blend` of Γ): `y_b ∥ u × (v̇ − g)` with `u` moving from `z_b^fix`
+    /// to `r v_a`, N and h from (41) for that moving `u` (*Where the branches meet* above).
+    Blend,
 }
 
 /// Reference state and input at one instant.
@@ -188,6 +181,9 @@ pub struct Reference {
     pub aero_moment: Vector3<f64>,
     /// Branch of Algorithm 1.
     pub branch: Branch,
+    /// Weight σ of the regular rule (17) for `y_b`: 1 in the regular branch, 0 in the
+    /// singular ones, in between in [`Branch::Blend`].
+    pub blend_weight: f64,
     /// det(N) (33), (40), (42).
     pub det_n: f64,
 }
@@ -256,6 +252,11 @@ pub struct Plan {
     pub h: f64,
     /// γ (21) (signed about the `y_b` actually used).
     pub gamma: f64,
+    /// Weight σ of (17) in the rule for `y_b` (1 regular, 0 singular, between in the band).
+    pub sigma: f64,
+    /// The low-airspeed branch with f_a neglected, (35) and (39): below
+    /// [`AERO_CUTOFF`]`·v_min` of airspeed ⊥ `y_b`.
+    pub neglect_aero: bool,
 }
 
 /// Lines 2–22 of Algorithm 1 in the scalar `T`: R, a_T, f_a and the linear system N, h of
@@ -298,17 +299,6 @@ fn parameter(name: &'static str, value: impl ToString, reason: &str) -> Flatness
     }
 }
 
-fn check_vec(name: &'static str, v: &Vector3<f64>) -> Result<(), FlatnessError> {
-    if v.iter().all(|x| x.is_finite()) {
-        Ok(())
-    } else {
-        Err(FlatnessError::NonFinite {
-            name,
-            value: format!("[{}, {}, {}]", v.x, v.y, v.z),
-        })
-    }
-}
-
 /// Angle into (−π, π].
 fn wrap(a: f64) -> f64 {
     let w = a - 2.0 * PI * ((a + PI) / (2.0 * PI)).floor();
@@ -334,6 +324,20 @@ impl Flatness {
             .map_err(|r| parameter("v_min", params.v_min, &r))?;
         limits::check(params.gamma_min, &FlatnessParams::GAMMA_MIN, "rad")
             .map_err(|r| parameter("gamma_min", params.gamma_min, &r))?;
+        limits::check(params.v_blend, &FlatnessParams::V_BLEND, "m/s")
+            .map_err(|r| parameter("v_blend", params.v_blend, &r))?;
+        limits::check(params.gamma_blend, &FlatnessParams::GAMMA_BLEND, "rad")
+            .map_err(|r| parameter("gamma_blend", params.gamma_blend, &r))?;
+        if params.gamma_min + params.gamma_blend >= 0.5 * PI {
+            return Err(parameter(
+                "gamma_blend",
+                params.gamma_blend,
+                &format!(
+                    "gamma_min + gamma_blend = {} rad must be < π/2",
+                    params.gamma_min + params.gamma_blend
+                ),
+            ));
+        }
         if !(params.min_specific_force.is_finite() && params.min_specific_force > 0.0) {
             return Err(parameter(
                 "min_specific_force",
@@ -361,305 +365,6 @@ impl Flatness {
     /// The aerodynamic model.
     pub fn aero(&self) -> &TailsitterAero {
         &self.aero
-    }
-
-    /// F(α) (22) and ∂F/∂α (86) in f64.
-    #[inline]
-    fn f_alpha(&self, h: f64, gamma: f64, alpha: f64) -> (f64, f64) {
-        let l = self.aero.table.longitudinal(alpha);
-        let (s, c) = (gamma - alpha).sin_cos();
-        (h * s + l.c_z, -h * c + l.dc_z)
-    }
-
-    /// Root of (22) nearest `alpha_prev`: Newton from `alpha_prev`, accepted if it converges
-    /// within 0.1 rad; otherwise the nearest sign change on a 1° scan outward from
-    /// `alpha_prev`, refined by safeguarded Newton–bisection.
-    pub fn solve_alpha(&self, h: f64, gamma: f64, alpha_prev: f64) -> Option<f64> {
-        let tol = 1e-13;
-        let mut a = alpha_prev;
-        for _ in 0..12 {
-            let (f, df) = self.f_alpha(h, gamma, a);
-            if df == 0.0 || !df.is_finite() {
-                break;
-            }
-            let step = (f / df).clamp(-0.2, 0.2);
-            a -= step;
-            if step.abs() < tol {
-                if (a - alpha_prev).abs() <= 0.1 {
-                    return Some(a);
-                }
-                break;
-            }
-        }
-        self.scan_alpha(h, gamma, alpha_prev)
-    }
-
-    fn scan_alpha(&self, h: f64, gamma: f64, alpha_prev: f64) -> Option<f64> {
-        let step = 1f64.to_radians();
-        let f0 = self.f_alpha(h, gamma, alpha_prev).0;
-        if f0 == 0.0 {
-            return Some(alpha_prev);
-        }
-        let (mut up_a, mut up_f) = (alpha_prev, f0);
-        let (mut dn_a, mut dn_f) = (alpha_prev, f0);
-        for k in 1..=181 {
-            let ua = alpha_prev + k as f64 * step;
-            let da = alpha_prev - k as f64 * step;
-            let uf = self.f_alpha(h, gamma, ua).0;
-            let df = self.f_alpha(h, gamma, da).0;
-            let up = (up_f * uf <= 0.0).then(|| self.refine(h, gamma, up_a, ua, up_f));
-            let dn = (dn_f * df <= 0.0).then(|| self.refine(h, gamma, da, dn_a, df));
-            match (up, dn) {
-                (Some(u), Some(d)) => {
-                    return Some(if (u - alpha_prev).abs() <= (alpha_prev - d).abs() {
-                        u
-                    } else {
-                        d
-                    });
-                }
-                (Some(u), None) => return Some(u),
-                (None, Some(d)) => return Some(d),
-                (None, None) => {}
-            }
-            (up_a, up_f, dn_a, dn_f) = (ua, uf, da, df);
-        }
-        None
-    }
-
-    /// Safeguarded Newton–bisection on `[lo, hi]` with `F(lo) = f_lo`, sign change inside.
-    fn refine(&self, h: f64, gamma: f64, mut lo: f64, mut hi: f64, f_lo: f64) -> f64 {
-        let lo_negative = f_lo < 0.0;
-        let mut a = 0.5 * (lo + hi);
-        for _ in 0..100 {
-            let (f, df) = self.f_alpha(h, gamma, a);
-            if f == 0.0 {
-                return a;
-            }
-            if (f < 0.0) == lo_negative {
-                lo = a;
-            } else {
-                hi = a;
-            }
-            let newton = a - f / df;
-            let next = if df != 0.0 && newton > lo.min(hi) && newton < lo.max(hi) {
-                newton
-            } else {
-                0.5 * (lo + hi)
-            };
-            if (next - a).abs() < 1e-14 || (hi - lo).abs() < 1e-14 {
-                return next;
-            }
-            a = next;
-        }
-        a
-    }
-
-    /// Algorithm 1's decisions in f64: branch (lines 5, 12), r (16), γ (21) and the root of
-    /// (22). Reads `memory` (does not update it).
-    pub fn plan(
-        &self,
-        flat: &FlatOutput,
-        wind: &Vector3<f64>,
-        memory: &Memory,
-    ) -> Result<Plan, FlatnessError> {
-        check_vec("position", &flat.position)?;
-        check_vec("velocity", &flat.velocity)?;
-        check_vec("acceleration", &flat.acceleration)?;
-        check_vec("jerk", &flat.jerk)?;
-        check_vec("snap", &flat.snap)?;
-        check_vec("wind", wind)?;
-        check_vec("memory.y_b_prev", &memory.y_b_prev)?;
-        check_vec("memory.z_b_fix", &memory.z_b_fix)?;
-        if !memory.alpha_prev.is_finite() {
-            return Err(FlatnessError::NonFinite {
-                name: "memory.alpha_prev",
-                value: memory.alpha_prev.to_string(),
-            });
-        }
-        let p = &self.params;
-        let va = flat.velocity - wind;
-        let s = flat.acceleration - p.gravity;
-        let s_norm = s.norm();
-        if s_norm < p.min_specific_force {
-            return Err(FlatnessError::FreeFall {
-                specific_force: s_norm,
-                min: p.min_specific_force,
-            });
-        }
-        let z_fix = memory.z_b_fix;
-        let zfix_cross = |branch| {
-            let n = z_fix.cross(&s);
-            let k = n.norm();
-            if k <= 1e-9 * s_norm * z_fix.norm() || k == 0.0 {
-                Err(FlatnessError::ZFixParallel {
-                    z_b_fix: [z_fix.x, z_fix.y, z_fix.z],
-                    branch,
-                })
-            } else {
-                Ok(n / k)
-            }
-        };
-        let v = va.norm();
-        if v < p.v_min {
-            zfix_cross(Branch::LowAirspeed)?;
-            return Ok(Plan {
-                branch: Branch::LowAirspeed,
-                r: 1.0,
-                alpha: memory.alpha_prev,
-                c_z: 0.0,
-                df_dalpha: 0.0,
-                z_b_fix: z_fix,
-                h: 0.0,
-                gamma: 0.0,
-            });
-        }
-        let n = va.cross(&s);
-        let theta = n.norm().atan2(s.dot(&va));
-        let r = if n.dot(&memory.y_b_prev) >= 0.0 {
-            1.0
-        } else {
-            -1.0
-        };
-        let in_gamma = theta < p.gamma_min || theta > PI - p.gamma_min;
-        let (branch, gamma) = if in_gamma {
-            let y_b = zfix_cross(Branch::GammaSingular)?;
-            let va_perp = va - y_b * y_b.dot(&va);
-            (
-                Branch::GammaSingular,
-                va_perp.cross(&s).dot(&y_b).atan2(va_perp.dot(&s)),
-            )
-        } else {
-            (Branch::Regular, r * theta)
-        };
-        let a = &self.aero.params;
-        let h = 2.0 * p.mass * s_norm / (a.air_density * v * v * a.wing_area);
-        let alpha = self
-            .solve_alpha(h, gamma, memory.alpha_prev)
-            .ok_or(FlatnessError::NoRoot { h, gamma })?;
-        let l = self.aero.table.longitudinal(alpha);
-        let df_dalpha = -h * (gamma - alpha).cos() + l.dc_z;
-        if df_dalpha.abs() <= 1e-9 * (h + l.dc_z.abs()) {
-            return Err(FlatnessError::SingularN {
-                branch,
-                det_n: 0.0,
-                df_dalpha,
-            });
-        }
-        Ok(Plan {
-            branch,
-            r,
-            alpha,
-            c_z: l.c_z,
-            df_dalpha,
-            z_b_fix: z_fix,
-            h,
-            gamma,
-        })
-    }
-
-    /// Lines 2–22 of Algorithm 1 in any [`FlatScalar`], for the branch and root of `plan`:
-    /// `v = p⁽¹⁾`, `a = p⁽²⁾`, `j = p⁽³⁾`; the wind `w̄` is constant.
-    pub fn core<T: FlatScalar>(
-        &self,
-        v: &Vector3<T>,
-        a: &Vector3<T>,
-        j: &Vector3<T>,
-        wind: &Vector3<f64>,
-        plan: &Plan,
-    ) -> Core<T> {
-        let p = &self.params;
-        let m = p.mass;
-        let va = v - lift::<T>(wind);
-        let s = a - lift::<T>(&p.gravity);
-        let s_norm = norm(&s);
-        let zero = T::zero();
-        let z_fix = lift::<T>(&plan.z_b_fix);
-        // (36): y_b ⊥ (v̇ − g, z_b^fix), shared by both singular branches; k = ‖z_b^fix × (v̇ − g)‖.
-        let fix_axis = || {
-            let n = z_fix.cross(&s);
-            let k = norm(&n);
-            (n / k, k)
-        };
-        if plan.branch == Branch::LowAirspeed {
-            // (35), (36), (24b), (39).
-            let x_b = s / s_norm;
-            let (y_b, k) = fix_axis();
-            let z_b = x_b.cross(&y_b);
-            let a_t = s_norm;
-            // N₂ = [R e1, −a_T R[e1]] = [x_b, 0, −a_T z_b, a_T y_b].
-            let n22 = Matrix3::from_columns(&[Vector3::zeros(), -z_b * a_t, y_b * a_t]);
-            let n = assemble([zero, k, zero, zero], &x_b, &n22);
-            let h = Vector4::new(z_fix.cross(j).dot(&z_b), j.x, j.y, j.z);
-            return Core {
-                rotation: Matrix3::from_columns(&[x_b, y_b, z_b]),
-                thrust_accel: a_t,
-                aero_force: Vector3::zeros(),
-                n,
-                h,
-                alpha: T::from(plan.alpha),
-            };
-        }
-        let ap = &self.aero.params;
-        let rho_s = ap.air_density * ap.wing_area;
-        let v2 = va.dot(&va);
-        let speed = sqrt(v2);
-        // y_b (17) or (36), the airspeed in the plane ⊥ y_b, and γ (21) about that y_b.
-        let (y_b, va_perp, gamma, k) = if plan.branch == Branch::Regular {
-            let n = va.cross(&s);
-            let nn = norm(&n);
-            let gamma = atan2(nn, s.dot(&va)) * plan.r;
-            (n * (T::from(plan.r) / nn), va, gamma, zero)
-        } else {
-            let (y_b, k) = fix_axis();
-            let va_perp = va - y_b * y_b.dot(&va);
-            let gamma = atan2(va_perp.cross(&s).dot(&y_b), va_perp.dot(&s));
-            (y_b, va_perp, gamma, k)
-        };
-        // (22)–(23): one Newton step at the f64 root carries the implicit derivative of α.
-        let h_ratio = s_norm * (2.0 * m / rho_s) / v2;
-        let (sg, _) = sin_cos(gamma - T::from(plan.alpha));
-        let alpha = T::from(plan.alpha) - (h_ratio * sg + plan.c_z) / plan.df_dalpha;
-        let (c_x, c_z, dc_x, dc_z, dc_yb) = self.aero.table.longitudinal_derivatives_generic(alpha);
-        // (24a): x_b = Exp(α y_b) v_a/‖v_a‖ (v_a ⊥ y_b).
-        let (sa, ca) = sin_cos(alpha);
-        let e_va = va_perp / norm(&va_perp);
-        let x_b = e_va * ca + y_b.cross(&e_va) * sa;
-        let z_b = x_b.cross(&y_b);
-        let rot = Matrix3::from_columns(&[x_b, y_b, z_b]);
-        // (6), (20a).
-        let qs = v2 * (0.5 * rho_s);
-        let f_a = Vector3::new(qs * c_x, zero, qs * c_z);
-        let (_, cga) = sin_cos(gamma - alpha);
-        let a_t = s_norm * cga - f_a.x / m;
-        // (26): ∂f_a/∂v_a^B = ρS/2 (2 c v_aᴮᵀ + ∂c/∂α v_aᴮᵀ[e2] + V ∂c/∂β e2ᵀ).
-        let vb = rot.transpose() * va;
-        let half = T::from(rho_s * 0.5);
-        let inv_m = T::from(1.0 / m);
-        let c = Vector3::new(c_x, zero, c_z);
-        let dca = Vector3::new(dc_x, zero, dc_z);
-        let vbe2 = Vector3::new(-vb.z, zero, vb.x);
-        let mut dfa = (c * vb.transpose() * T::from(2.0) + dca * vbe2.transpose()) * half;
-        dfa[(1, 1)] += speed * dc_yb * half;
-        // (30b), (30d) / (41b), (41d).
-        let sf = Vector3::new(a_t, zero, zero) + f_a * inv_m;
-        let psi = -sf.cross_matrix() + dfa * vb.cross_matrix() * inv_m;
-        let n22 = rot * psi;
-        let h2 = j - rot * (dfa * (rot.transpose() * a)) * inv_m;
-        // (30a), (30c) / (41a), (41c).
-        let (n1, h1) = if plan.branch == Branch::Regular {
-            ([zero, -vb.z, zero, vb.x], y_b.dot(a))
-        } else {
-            ([zero, k, zero, zero], z_fix.cross(j).dot(&z_b))
-        };
-        let n = assemble(n1, &x_b, &n22);
-        Core {
-            rotation: rot,
-            thrust_accel: a_t,
-            aero_force: f_a,
-            n,
-            h: Vector4::new(h1, h2.x, h2.y, h2.z),
-            alpha,
-        }
     }
 
     /// N, h (29) and their exact time derivatives Ṅ, ḣ (one `Dual64` pass), without
@@ -732,8 +437,8 @@ impl Flatness {
         let torque = j * omega_dot - aero.moment_body + omega.cross(&(j * omega));
         let va = flat.velocity - wind;
         let airspeed = va.norm();
-        let (alpha, gamma) = match plan.branch {
-            Branch::LowAirspeed => {
+        let (alpha, gamma) = match plan.neglect_aero {
+            true => {
                 let s = flat.acceleration - self.params.gravity;
                 let vb = rotation.transpose() * va;
                 if airspeed > 0.0 {
@@ -742,7 +447,7 @@ impl Flatness {
                     (0.0, 0.0)
                 }
             }
-            _ => (wrap(core.alpha.re), plan.gamma),
+            false => (wrap(core.alpha.re), plan.gamma),
         };
         let reference = Reference {
             position: flat.position,
@@ -761,6 +466,7 @@ impl Flatness {
             aero_force: core.aero_force.map(|x| x.re),
             aero_moment: aero.moment_body,
             branch: plan.branch,
+            blend_weight: plan.sigma,
             det_n: n.determinant(),
         };
         check_reference(&reference)?;
@@ -845,33 +551,20 @@ pub struct LinearSystem {
     pub plan: Plan,
 }
 
-/// `N = [N₁; x_b N₂₂]` from its first row and its lower blocks (29).
-fn assemble<T: FlatScalar>(n1: [T; 4], x_b: &Vector3<T>, n22: &Matrix3<T>) -> Matrix4<T> {
-    let mut n = Matrix4::zeros();
-    for (k, v) in n1.into_iter().enumerate() {
-        n[(0, k)] = v;
-    }
-    n.fixed_view_mut::<3, 1>(1, 0).copy_from(x_b);
-    n.fixed_view_mut::<3, 3>(1, 1).copy_from(n22);
-    n
-}
-
-/// Algorithm 1 lines 19 and 24, and α_prev for the next root of (22): the root, or in the
-/// low-airspeed branch the α of `Rᵀv_a` (kept at zero airspeed).
+/// Algorithm 1 lines 19 and 24, and α_prev for the next root of (22): the root, or with f_a
+/// neglected (35) the α of `Rᵀv_a` (kept at zero airspeed). `z_b^fix` follows `z_b` only in
+/// the regular branch proper: through the blend band it is held, because the band's `u`
+/// (and its derivative in N, h) is built on a constant `z_b^fix`.
 fn update_memory(memory: &mut Memory, plan: &Plan, rotation: &Matrix3<f64>, va: &Vector3<f64>) {
     memory.y_b_prev = rotation.column(1).into_owned();
-    match plan.branch {
-        Branch::Regular => {
-            memory.z_b_fix = rotation.column(2).into_owned();
-            memory.alpha_prev = wrap(plan.alpha);
-        }
-        Branch::GammaSingular => memory.alpha_prev = wrap(plan.alpha),
-        Branch::LowAirspeed => {
-            if va.norm() > 0.0 {
-                let vb = rotation.transpose() * va;
-                memory.alpha_prev = vb.z.atan2(vb.x);
-            }
-        }
+    if plan.branch == Branch::Regular {
+        memory.z_b_fix = rotation.column(2).into_owned();
+    }
+    if !plan.neglect_aero {
+        memory.alpha_prev = wrap(plan.alpha);
+    } else if va.norm() > 0.0 {
+        let vb = rotation.transpose() * va;
+        memory.alpha_prev = vb.z.atan2(vb.x);
     }
 }
 
