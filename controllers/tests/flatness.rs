@@ -258,9 +258,9 @@ fn run(
 struct ReplayStats {
     position_max: f64,
     attitude_max: f64,
-    /// max |β| and |v_a,y^B| over steps whose reference is in [regular, low, γ].
-    beta_max: [f64; 3],
-    vay_max: [f64; 3],
+    /// max |β| and |v_a,y^B| over steps whose reference is in [regular, low, γ, blend].
+    beta_max: [f64; 4],
+    vay_max: [f64; 4],
     /// max |β| over all steps.
     beta_any: f64,
 }
@@ -270,6 +270,7 @@ fn branch_index(b: Branch) -> usize {
         Branch::Regular => 0,
         Branch::LowAirspeed => 1,
         Branch::GammaSingular => 2,
+        Branch::Blend => 3,
     }
 }
 
@@ -410,8 +411,8 @@ fn replay(
     stats
 }
 
-fn branches(refs: &[Reference]) -> [bool; 3] {
-    let mut seen = [false; 3];
+fn branches(refs: &[Reference]) -> [bool; 4] {
+    let mut seen = [false; 4];
     for r in refs {
         seen[branch_index(r.branch)] = true;
     }
@@ -427,7 +428,7 @@ fn branches(refs: &[Reference]) -> [bool; 3] {
 fn replay_through_plant_reproduces_position() {
     let f = flatness();
     let zero = Vector3::zeros();
-    let mut all = [false; 3];
+    let mut all = [false; 4];
     for case in cases() {
         let memory = memory_at(&f, &case.path, case.memory, &zero, case.t0);
         let refs = run(&f, &case.path, memory, &zero, case.t0, 0.01, 200);
@@ -439,8 +440,9 @@ fn replay_through_plant_reproduces_position() {
         let full = replay(&f, p, m0, t0, d, &zero, &zero, Model::Full);
         let kin = replay(&f, p, m0, t0, d, &zero, &zero, Model::Kinematic);
         println!(
-            "{:30} [reg low γ] {:?} t0 {t0}: eq.(1) |Δp| {:.2e} m |ΔR| {:.1e} rad \
-             β {:.1e}/{:.1e}/{:.1e} rad |v_a,y| {:.1e}/{:.1e}/{:.1e} m/s; eq.(46) |Δp| {:.2e} m",
+            "{:30} [reg low γ blend] {:?} t0 {t0}: eq.(1) |Δp| {:.2e} m |ΔR| {:.1e} rad \
+             β {:.1e}/{:.1e}/{:.1e}/{:.1e} rad |v_a,y| {:.1e}/{:.1e}/{:.1e}/{:.1e} m/s; \
+             eq.(46) |Δp| {:.2e} m",
             case.name,
             seen,
             full.position_max,
@@ -448,9 +450,11 @@ fn replay_through_plant_reproduces_position() {
             full.beta_max[0],
             full.beta_max[1],
             full.beta_max[2],
+            full.beta_max[3],
             full.vay_max[0],
             full.vay_max[1],
             full.vay_max[2],
+            full.vay_max[3],
             kin.position_max
         );
         assert!(
@@ -475,7 +479,10 @@ fn replay_through_plant_reproduces_position() {
             );
         }
     }
-    assert_eq!(all, [true; 3], "every branch is exercised");
+    assert_eq!(
+        all, [true; 4],
+        "every branch and the blend band are exercised"
+    );
 }
 
 /// The first instant (1 ms grid) at which the branch changes from `from`: (index, refs).
@@ -741,7 +748,7 @@ fn det_n_matches_closed_forms() {
     let p = f.params();
     let a = &f.aero().params;
     let zero = Vector3::zeros();
-    let mut counted = [0usize; 3];
+    let mut counted = [0usize; 4];
     let mut negative_gamma = 0;
     for case in cases() {
         let mut m = case.memory;
@@ -773,8 +780,15 @@ fn det_n_matches_closed_forms() {
                     }
                     -q * df * v * sn * ga.sin()
                 }
-                Branch::LowAirspeed => -r.thrust_accel.powi(2) * k_fix,
-                Branch::GammaSingular => {
+                // (40) where (35) neglects f_a; above the cutoff the low branch keeps f_a in
+                // the (41) form, whose determinant is (42).
+                Branch::LowAirspeed if r.aero_force == Vector3::zeros() => {
+                    -r.thrust_accel.powi(2) * k_fix
+                }
+                // The band has no closed form in the paper; its N is checked through ω
+                // against finite differences instead.
+                Branch::Blend => continue,
+                Branch::LowAirspeed | Branch::GammaSingular => {
                     let psi23 = sn * (ga - al).cos() - q * l.dc_y_dbeta * al.cos();
                     q * df * k_fix * psi23
                 }
@@ -790,7 +804,7 @@ fn det_n_matches_closed_forms() {
         }
     }
     println!("det(N) checked at {counted:?} [regular, low, γ] points, {negative_gamma} with γ < 0");
-    assert!(counted.iter().all(|&c| c > 50) && negative_gamma > 50);
+    assert!(counted[..3].iter().all(|&c| c > 50) && negative_gamma > 50);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -806,13 +820,15 @@ fn close3(a: &Vector3<f64>, b: &Vector3<f64>, tol: f64) -> bool {
 }
 
 /// ω (29), ȧ_T, ω̇ and ä_T (31), Ṅ and ḣ (dual numbers) match central differences in time
-/// (ω from `Log(R(t)ᵀR(t ± δ))`), δ = 1e-4 s, wherever t ± δ stay in one branch.
+/// (ω from `Log(R(t)ᵀR(t ± δ))`), δ = 2e-5 s, wherever t ± δ stay in one branch.
 #[test]
 fn rates_match_finite_differences() {
     let f = flatness();
     let zero = Vector3::zeros();
-    let delta = 1e-4;
-    let mut checked = [0usize; 3];
+    // 2e-5: across the γ band (5° wide) N changes fast enough that 1e-4 leaves an O(δ²) error
+    // of 1e-5 in the central difference of Ṅ.
+    let delta = 2e-5;
+    let mut checked = [0usize; 4];
     for case in cases() {
         for k in 1..=9 {
             let t = case.t0 + 0.2 * k as f64;
@@ -872,8 +888,8 @@ fn rates_match_finite_differences() {
             );
         }
     }
-    println!("rates checked at {checked:?} [regular, low, γ] points");
-    assert!(checked.iter().all(|&c| c >= 3), "{checked:?}");
+    println!("rates checked at {checked:?} [regular, low, γ, blend] points");
+    assert!(checked[..3].iter().all(|&c| c >= 3), "{checked:?}");
 }
 
 /// `∂u/∂(p⁽¹⁾, p⁽²⁾, p⁽³⁾)` from one `DualSVec64<9>` pass matches central differences, and u
@@ -882,7 +898,7 @@ fn rates_match_finite_differences() {
 fn input_gradient_matches_finite_differences() {
     let f = flatness();
     let zero = Vector3::zeros();
-    let mut checked = [0usize; 3];
+    let mut checked = [0usize; 4];
     for case in cases() {
         for k in 1..=4 {
             let t = case.t0 + 0.45 * k as f64;
@@ -928,8 +944,8 @@ fn input_gradient_matches_finite_differences() {
             );
         }
     }
-    println!("gradients checked at {checked:?} [regular, low, γ] points");
-    assert!(checked.iter().all(|&c| c >= 2), "{checked:?}");
+    println!("gradients checked at {checked:?} [regular, low, γ, blend] points");
+    assert!(checked[..3].iter().all(|&c| c >= 2), "{checked:?}");
 }
 
 /// The generic core in plain f64 reproduces the transform (N⁻¹h by LU in T).

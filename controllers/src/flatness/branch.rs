@@ -6,7 +6,7 @@ use std::f64::consts::PI;
 use nalgebra::Vector3;
 
 use super::blend::{blended_direction, regular_weight};
-use super::{Branch, Flatness, FlatnessError, FlatOutput, Memory, Plan};
+use super::{Branch, FlatOutput, Flatness, FlatnessError, Memory, Plan};
 
 /// Below `AERO_CUTOFF · v_min` of airspeed in the plane ⊥ `y_b` the low-airspeed branch
 /// neglects f_a as (35) does; above it (and up to `v_min`) it keeps f_a in the (41) form.
@@ -25,7 +25,11 @@ fn check_vec(name: &'static str, v: &Vector3<f64>) -> Result<(), FlatnessError> 
     }
 }
 
-fn check_inputs(flat: &FlatOutput, wind: &Vector3<f64>, memory: &Memory) -> Result<(), FlatnessError> {
+fn check_inputs(
+    flat: &FlatOutput,
+    wind: &Vector3<f64>,
+    memory: &Memory,
+) -> Result<(), FlatnessError> {
     check_vec("position", &flat.position)?;
     check_vec("velocity", &flat.velocity)?;
     check_vec("acceleration", &flat.acceleration)?;

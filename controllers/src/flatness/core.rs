@@ -99,7 +99,8 @@ impl Flatness {
             let gamma = atan2(va_perp.cross(&s).dot(&y_b), va_perp.dot(&s));
             (y_b, va_perp, gamma, YRule::Held { u, u_dot, k })
         };
-        let (rot, a_t, f_a, n22, h2, alpha) = self.force_balance(&va, &va_perp, &y_b, gamma, a, j, plan);
+        let (rot, a_t, f_a, n22, h2, alpha) =
+            self.force_balance(&va, &va_perp, &y_b, gamma, a, j, plan);
         let z_b = rot.column(2).into_owned();
         // (30a), (30c) / (41a), (41c), the latter with ‖u × (v̇ − g)‖ ω_x = (u̇ × (v̇ − g) +
         // u × v̈) · z_b for a moving u.
@@ -126,7 +127,12 @@ impl Flatness {
 
     /// (35), (36), (24b), (39): `x_b ∥ v̇ − g`, `a_T = ‖v̇ − g‖`, f_a neglected (the
     /// low-airspeed branch below the airspeed at which f_a is kept, see [`Plan`]).
-    fn core_without_aero<T: FlatScalar>(&self, s: &Vector3<T>, j: &Vector3<T>, plan: &Plan) -> Core<T> {
+    fn core_without_aero<T: FlatScalar>(
+        &self,
+        s: &Vector3<T>,
+        j: &Vector3<T>,
+        plan: &Plan,
+    ) -> Core<T> {
         let zero = T::zero();
         let z_fix = lift::<T>(&plan.z_b_fix);
         let s_norm = norm(s);

@@ -14,7 +14,7 @@ use super::{
     CircularArc, FlatOutput, Piece, Trajectory, TrajectoryError, Waypoint, constant_velocity,
     min_snap,
 };
-use crate::flatness::{Flatness, FlatnessError, Memory};
+use crate::flatness::{Flatness, FlatnessError};
 use nalgebra::{Matrix3, Rotation3, UnitQuaternion, Vector3};
 use std::f64::consts::PI;
 use vtol_models::honghu::{GRAVITY, MASS};
@@ -764,16 +764,16 @@ pub struct FlatnessSummary {
     pub max_angular_rate: (f64, f64),
 }
 
-/// Steps the Hong Hu flatness transform (no wind) along `trajectory` every `dt` s from a
-/// [`Memory::hover`] seeded with its `initial_body_z`, and reports the range of `a_T` and
+/// Steps the Hong Hu flatness transform (no wind) along `trajectory` every `dt` s from its
+/// [`Flatness::start_memory`] (the `flatness` unit's start), and reports the range of `a_T` and
 /// `‖ω‖`. Errors with the time of the first sample the transform rejects.
 pub fn flatness_summary(
     trajectory: &Trajectory,
     dt: f64,
 ) -> Result<FlatnessSummary, (f64, FlatnessError)> {
     let flat = Flatness::honghu();
-    let mut memory = Memory::hover(trajectory.initial_body_z_or_default());
     let wind = Vector3::zeros();
+    let mut memory = flat.start_memory(trajectory, &wind);
     let t0 = trajectory.start_time;
     let t1 = trajectory.end_time();
     let n = ((t1 - t0) / dt).ceil().max(1.0) as usize;

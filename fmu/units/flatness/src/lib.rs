@@ -44,6 +44,8 @@ const PREVIEW_STEP: Vr = 402;
 const SAMPLE_PERIOD: Vr = 403;
 const V_MIN: Vr = 404;
 const GAMMA_MIN: Vr = 405;
+const V_BLEND: Vr = 406;
+const GAMMA_BLEND: Vr = 407;
 const RIGID_BODY: Vr = 410;
 const AERO: Vr = 430;
 
@@ -83,7 +85,7 @@ impl Unit for FlatnessUnit {
         .var(real("torque_ref", TORQUE_REF, "N.m").discrete_output().vector(3).components(XYZ).depends_on(w).describe("Reference control torque tau_d, eq. (32)"))
         .var(real("angle_of_attack_ref", ANGLE_OF_ATTACK_REF, "rad").discrete_output().display_unit("deg").depends_on(w).describe("Reference angle of attack, root of F(alpha) = 0, eq. (22)"))
         .var(real("airspeed_ref", AIRSPEED_REF, "m/s").discrete_output().depends_on(w).describe("Reference airspeed |v_d - w_bar|"))
-        .var(integer("branch", BRANCH, 0).discrete_output().depends_on(w).describe("Branch of Algorithm 1: 0 regular, 1 low airspeed (|v_a| < v_min), 2 gamma singular"))
+        .var(integer("branch", BRANCH, 0).discrete_output().depends_on(w).describe("Branch of Algorithm 1: 0 regular, 1 low airspeed (|v_a| < v_min), 2 gamma singular, 3 the blend band between them"))
         .var(real("preview_position", PREVIEW_POSITION, "m").discrete_output().matrix(ROWS, 3).components(NED).depends_on(w).describe("Preview: row j is p_d at t + (j-1) preview_step"))
         .var(real("preview_velocity", PREVIEW_VELOCITY, "m/s").discrete_output().matrix(ROWS, 3).components(NED).depends_on(w).describe("Preview: row j is v_d at t + (j-1) preview_step"))
         .var(real("preview_attitude", PREVIEW_ATTITUDE, "1").discrete_output().matrix(ROWS, 4).components(WXYZ).depends_on(w).describe("Preview: row j is the attitude quaternion at t + (j-1) preview_step"))
@@ -94,6 +96,8 @@ impl Unit for FlatnessUnit {
         .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).range(&limits::SAMPLE_PERIOD).describe("Sample period of the reference now; preview_step must be a whole multiple"))
         .var(real("v_min", V_MIN, "m/s").parameter().start(p.v_min).range(&FlatnessParams::V_MIN).describe("Airspeed threshold of the low-airspeed branch (sec. 4.3.2)"))
         .var(real("gamma_min", GAMMA_MIN, "rad").parameter().start(p.gamma_min).range(&FlatnessParams::GAMMA_MIN).display_unit("deg").describe("Angle threshold of the set Gamma (sec. 4.3.3), strictly inside (0, pi/2)"))
+        .var(real("v_blend", V_BLEND, "m/s").parameter().start(p.v_blend).range(&FlatnessParams::V_BLEND).describe("Airspeed band above v_min over which y_b moves smoothly from the held rule (36) to (17) (0 = the paper's switch)"))
+        .var(real("gamma_blend", GAMMA_BLEND, "rad").parameter().start(p.gamma_blend).range(&FlatnessParams::GAMMA_BLEND).display_unit("deg").describe("Band of gamma above gamma_min over which y_b moves smoothly from (36) to (17) (0 = the paper's switch; gamma_min + gamma_blend < pi/2)"))
         .experiment(DefaultExperiment { stop_time: 12.0, ..Default::default() });
         let info = unit_params::trajectory::declare(info, TRAJECTORY_FILE);
         let info = unit_params::rigid_body::declare(info, RIGID_BODY);
@@ -109,6 +113,8 @@ impl Unit for FlatnessUnit {
             gravity: body.gravity,
             v_min: v.real(V_MIN),
             gamma_min: v.real(GAMMA_MIN),
+            v_blend: v.real(V_BLEND),
+            gamma_blend: v.real(GAMMA_BLEND),
             ..FlatnessParams::honghu()
         };
         let aero = unit_params::aero::load(setup, AERO)?;
@@ -138,8 +144,16 @@ impl Unit for FlatnessUnit {
     }
 
     fn evaluate(&mut self, time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        // The first sample is taken when the outputs are first needed, at the start time.
+        // The first sample is taken when the outputs are first needed, at the start time,
+        // from the hover memory whose z_b^fix is the direction the trajectory leaves in
+        // (with the wind estimate then), so that the held yaw is the yaw of (17) at v_min.
         if self.clock.take_start_sample() {
+            let wind = Vector3::from(v.array::<3>(WIND_ESTIMATE));
+            self.memory = Memory::hover(self.flatness.departure_body_z(
+                &self.trajectory,
+                &wind,
+                &self.memory.z_b_fix,
+            ));
             self.sample(time, v)?;
         }
         Ok(())
@@ -208,6 +222,7 @@ impl FlatnessUnit {
                 Branch::Regular => 0,
                 Branch::LowAirspeed => 1,
                 Branch::GammaSingular => 2,
+                Branch::Blend => 3,
             },
         );
         Ok(())
