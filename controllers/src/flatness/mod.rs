@@ -4,7 +4,8 @@
 //!
 //! Regular branch: `y_b` (16)–(17), γ (21), α from `F(α) = 0` (22), `a_T` (20a), `R` (24),
 //! `[ȧ_T; ω] = N⁻¹h` (26)–(30). Singular branches: `‖v_a‖ < v_min` (35)–(39) and `γ ∈ Γ`
-//! (36), (41), both holding `z_b^fix`. `[ä_T; ω̇]` from (31) and `τ` from (32).
+//! (36), (41), both holding `z_b^fix`, joined to the regular one continuously (below).
+//! `[ä_T; ω̇]` from (31) and `τ` from (32).
 //!
 //! Ṅ and ḣ are exact: the core (lines 2–22 of Algorithm 1) is generic over the scalar
 //! ([`FlatScalar`]) and is evaluated once in forward-mode dual numbers whose dual part carries
@@ -15,6 +16,24 @@
 //!
 //! Conventions (ARCHITECTURE.md §3): NED world, FRD body with `x_b` the thrust axis,
 //! `R = [x_b y_b z_b]` body→world.
+//!
+//! # Where the branches meet
+//! The paper's switches step the reference: at `‖v_a‖ = v_min` (35) drops f_a (a tilt of
+//! `asin(c_z/h)`, ≈1.4 mrad for Hong Hu), and at `v_min` and γ_min the rule for `y_b` changes
+//! from (36) to (17), a yaw step of the angle between `z_b^fix × (v̇ − g)` and
+//! `v_a × (v̇ − g)` (0.87 rad on `window_single`, which leaves hover 49° east of the held
+//! `z_b^fix` = north). Chosen here, in the paper's terms:
+//! * below v_min, f_a is kept in the form of the γ branch (41) (α from (22) about the `y_b`
+//!   of (36)); only below [`AERO_CUTOFF`]`·v_min` does (35)/(39) neglect it, where it is
+//!   below 5e-6 m/s². (41) tends to (39) as `v_a → 0`, so the low branch is continuous in
+//!   itself and with the γ branch, and (1b) holds through it;
+//! * `y_b ∥ u × (v̇ − g)` with `u` moving from `z_b^fix` (36) to `r v_a` (17) over the bands
+//!   [`FlatnessParams::v_blend`] and [`FlatnessParams::gamma_blend`] above v_min and γ_min
+//!   ([`Branch::Blend`]), with a C² weight; N's first row is (41a) for the moving `u`, so
+//!   ω, ω̇ and τ are the derivatives of the blended attitude (module `blend`);
+//! * [`Flatness::departure_body_z`] picks the start hover's `z_b^fix` along the direction
+//!   the trajectory leaves in, so that the yaw held through hover is (17)'s at v_min and the
+//!   band has no yaw to make up.
 
 use std::f64::consts::PI;
 
@@ -52,7 +71,7 @@ pub struct FlatnessParams {
     /// returns [`FlatnessError::FreeFall`].
     pub min_specific_force: f64,
     /// Width of the airspeed band above `v_min` over which `y_b` moves from the held rule
-    /// (36) to (17), m/s (0: the paper's switch at `v_min`). See *Where the branches meet* above.
+    /// (36) to (17), m/s (0: the paper's switch at `v_min`). See the module documentation, *Where the branches meet*.
     pub v_blend: f64,
     /// Width of the band of γ outside Γ (from γ_min to γ_min + `gamma_blend`) over which
     /// `y_b` moves from (36) to (17), rad (0: the paper's switch at γ_min).
@@ -138,7 +157,7 @@ pub enum Branch {
     GammaSingular,
     /// Between the singular branches and the regular one (`v_min ≤ ‖v_a‖ < v_min + v_blend`
     /// or γ within `gamma_blend` of Γ): `y_b ∥ u × (v̇ − g)` with `u` moving from `z_b^fix`
-    /// to `r v_a`, N and h from (41) for that moving `u` (*Where the branches meet* above).
+    /// to `r v_a`, N and h from (41) for that moving `u` (module documentation, *Where the branches meet*).
     Blend,
 }
 
