@@ -221,18 +221,23 @@ pub fn inertia() -> Matrix3<f64> {
 // Propulsion: four T-MOTOR MN5006 KV450 with APC 13×10 (E) propellers (Lu et al. §8.1)
 // ---------------------------------------------------------------------------------------------
 //
-// The rotor coefficients come from APC's own static performance data for the 13×10E
+// Two models use these numbers (`propulsion`): the "ideal" first-order lag with `T = k_f ω²`,
+// and the physical "motor_propeller" model (DC motor on a 6S pack driving the APC 13×10E in
+// axial flow).
+//
+// The ideal model's coefficients come from APC's own static performance data for the 13×10E
 // (APC performance file `PER3_13x10E.dat`, apcprop.com "Technical Information → Performance
 // Data", the V = 0 row at 6000 rpm: 15.846 N, 213.963 W; over 3000–7000 rpm the tabulated
 // C_T = 0.1097–0.1107 and C_P = 0.0476–0.0451, so `T = k_f ω²` holds within ±0.5 % and
-// `Q = k_m ω²` within ±3 %). Full throttle is *defined* by the paper's linear throttle map
+// `Q = k_m ω²` within ±3 %). Its full throttle is *defined* by the paper's linear throttle map
 // `thr = k_T a_T`, `k_T = thr_h / 9.81`: throttle is the fraction of full thrust, so hover at
-// 43 % means full thrust is `m g / 0.43`. That needs 5577 rpm, which a KV450 motor on the
-// 13×10 reaches on a 4S pack (14.8 V: 5800–6050 rpm loaded by `V = ω/K_V + R I`,
-// `I = Q/K_t + I_0`, with an assumed winding resistance 0.08–0.12 Ω and I_0 = 0.5 A). On 6S
-// (22.2 V) the same motor would turn the prop at ≈ 8300–8700 rpm and hover at 18 % of that
-// thrust, but at 42–44 % of that *speed*: the paper's 43 % may be a speed-linear (PWM) figure
-// on a 6S pack. The model follows the paper's linear map; see `propulsion.rs`.
+// 43 % means full thrust is `m g / 0.43` (5577 rpm).
+//
+// The physical model needs no such definition: with the motor constants below, the 6S pack
+// voltage [`SUPPLY_VOLTAGE`] is the one at which the motor holds the hover thrust at 43 %
+// throttle. On 4S the same motor would need 58–66 % (full-throttle static thrust 2.1 × the
+// weight), so 43 % fits a 6S pack only, and there the thrust is strongly non-linear in the
+// throttle (4.2 × the weight at full throttle instead of the linear map's 2.3).
 
 /// Propeller diameter, m (APC 13×10: 13 in).
 pub const PROPELLER_DIAMETER: f64 = 13.0 * 0.0254;
@@ -264,6 +269,127 @@ pub const MOTOR_TIME_CONSTANT_IDEAL: f64 = 0.005;
 pub const RATE_LOOP_PERIOD: f64 = 1.0 / 400.0;
 /// Rate-loop sample period of the "ideal" profile, s (1 kHz; ARCHITECTURE.md §10).
 pub const RATE_LOOP_PERIOD_IDEAL: f64 = 1.0 / 1000.0;
+
+// ---------------------------------------------------------------------------------------------
+// Physical propulsion model: APC 13×10E in axial flow, MN5006 KV450 on 6S
+// ---------------------------------------------------------------------------------------------
+
+/// Reference diameter of the APC 13×10E coefficients, m: 12.95 in. APC's geometry file
+/// `13x10E-PERF.PE0` gives `RADIUS: 6.47` (last station 6.475 in), and only with D = 12.95 in
+/// do the thrust and the power columns of `PER3_13x10E.dat` give the same density from the
+/// tabulated C_T and C_P (ρ = 1.2262 from thrust, 1.2267 from power; with 13.00 in they would
+/// disagree, 1.2074 against 1.2032). The advance ratio column uses the same D (the 6000 rpm
+/// zero-thrust row: 68.30 mph / (100 rev/s · 0.9283) = 0.3289 m).
+pub const APC_13X10E_DIAMETER: f64 = 12.95 * 0.0254;
+/// Density at which APC computed `PER3_13x10E.dat`, kg/m³ (0.00238 slug/ft³, implied by the
+/// SI columns as above). The model uses the unit's air density instead; at ISA 1.225 the
+/// thrust is 0.12 % below APC's newtons.
+pub const APC_DATA_AIR_DENSITY: f64 = 1.2265;
+
+/// APC 13×10E in axial flow: `[J, C_T, C_P]` with `J = V/(nD)`, `C_T = T/(ρ n² D⁴)`,
+/// `C_P = P/(ρ n³ D⁵)` (n in rev/s, D = [`APC_13X10E_DIAMETER`]): all 30 rows of the 6000 rpm
+/// block of APC's `PER3_13x10E.dat`, file header `v2022-0915`, simulation date 09/22/2022
+/// (SHA-256 `b834c834…9f59e3f`; apcprop.com "Technical Information → Performance Data"). APC
+/// computes these with its blade-element code and airfoil polars; they are not a wind-tunnel
+/// measurement. The file stops at zero thrust (J = 0.9283) at every rpm. Between 3000 and
+/// 12 000 rpm the coefficients change by ≤ 1 % (static C_T 0.1097–0.1128, zero-thrust J
+/// 0.925–0.929), and Hong Hu turns 3700 rpm in hover and ≤ 7500 rpm at full throttle, so one
+/// block serves the whole envelope (the tests compare with the 4000 and 8000 rpm blocks).
+pub const APC_13X10E: [[f64; 3]; 30] = [
+    [0.0000, 0.1104, 0.0453],
+    [0.0320, 0.1096, 0.0463],
+    [0.0640, 0.1087, 0.0474],
+    [0.0960, 0.1076, 0.0485],
+    [0.1280, 0.1065, 0.0495],
+    [0.1600, 0.1051, 0.0506],
+    [0.1921, 0.1036, 0.0516],
+    [0.2241, 0.1019, 0.0526],
+    [0.2561, 0.0999, 0.0534],
+    [0.2881, 0.0977, 0.0541],
+    [0.3201, 0.0952, 0.0547],
+    [0.3521, 0.0925, 0.0550],
+    [0.3841, 0.0894, 0.0551],
+    [0.4161, 0.0860, 0.0549],
+    [0.4481, 0.0822, 0.0543],
+    [0.4801, 0.0781, 0.0535],
+    [0.5121, 0.0737, 0.0522],
+    [0.5441, 0.0689, 0.0506],
+    [0.5762, 0.0639, 0.0486],
+    [0.6082, 0.0585, 0.0463],
+    [0.6402, 0.0530, 0.0436],
+    [0.6722, 0.0473, 0.0406],
+    [0.7042, 0.0414, 0.0373],
+    [0.7362, 0.0355, 0.0338],
+    [0.7682, 0.0295, 0.0300],
+    [0.8002, 0.0234, 0.0260],
+    [0.8322, 0.0174, 0.0218],
+    [0.8642, 0.0115, 0.0174],
+    [0.8962, 0.0057, 0.0129],
+    [0.9283, 0.0000, 0.0084],
+];
+
+/// Continuation of the APC curve past zero thrust into windmilling, `[J, C_T, C_P]`:
+/// an *estimate*, not data. Blade-element strip theory with axial and swirl momentum and
+/// Prandtl tip loss on the 37 chord/twist stations of APC's `13x10E-PERF.PE0` (2 blades,
+/// R = 6.475 in, twist 54.3° at the root to 13.8° at the tip), section polar
+/// `c_l = 6.0 (α + 4°)` clipped to [−0.6, 1.3], `c_d = 0.024 + 0.02 (c_l − 0.3)²` plus
+/// `1.8 sin²(α − α_stall)` beyond stall, fitted to the APC 6000 rpm curve (within 0.003 in
+/// C_T and C_P for 0 ≤ J ≤ 0.93). Why it is needed: at 18 m/s the prop is past zero thrust
+/// below 3270 rpm, so every throttle reduction at cruise windmills. Uncertainty: set by the
+/// negative-stall limit c_l,min (−0.4 … −0.8), negligible up to J = 1.1, ±30 % from J = 1.3;
+/// no measured windmill data exist for this propeller. The propeller model shifts these
+/// values by the estimate's misfit at the end of the data ([`PROPELLER_ESTIMATE_AT_DATA_END`])
+/// so that the curve is continuous there, and beyond the last row continues
+/// `C ∝ J²` (a stalled, nearly stopped rotor: thrust and torque ∝ ρ V² D², finite as n → 0;
+/// the estimate gives C_T/J² = −0.021 … −0.024, C_P/J² = −0.016 … −0.020 for J = 3–6).
+pub const APC_13X10E_WINDMILL_ESTIMATE: [[f64; 3]; 10] = [
+    [0.95, -0.0030, 0.0039],
+    [1.00, -0.0123, -0.0049],
+    [1.05, -0.0219, -0.0145],
+    [1.10, -0.0316, -0.0249],
+    [1.20, -0.0508, -0.0474],
+    [1.30, -0.0638, -0.0658],
+    [1.40, -0.0705, -0.0781],
+    [1.60, -0.0774, -0.0934],
+    [2.00, -0.0966, -0.1191],
+    [3.00, -0.1870, -0.1834],
+];
+/// The blade-element estimate at the last APC row (J = 0.928): `[J, C_T, C_P]`, against APC's
+/// `[0.9283, 0.0000, 0.0084]`.
+pub const PROPELLER_ESTIMATE_AT_DATA_END: [f64; 3] = [0.928, 0.0010, 0.0074];
+
+/// Motor torque constant K_t = back-EMF constant K_e, N·m/A = V·s/rad: `60 / (2π · 450)` =
+/// 0.02122 from the MN5006's KV = 450 rpm/V (T-MOTOR MN5006 KV450 data sheet, as copied in
+/// the public motor database of `Setuav/PyThrust`, `data/motors/T-Motor_MN5006_KV450.json`).
+/// T-MOTOR's store summary "0.55 N·m at 24.8 A" gives 0.0222 (4.5 % higher, includes
+/// saturation and friction).
+pub const MOTOR_TORQUE_CONSTANT: f64 = 60.0 / (std::f64::consts::TAU * MOTOR_KV);
+/// Winding resistance of the MN5006 KV450, Ω (data sheet: 60 mΩ).
+pub const MOTOR_WINDING_RESISTANCE: f64 = 0.060;
+/// Total resistance of the motor circuit R_total (winding, ESC, wiring, battery internal
+/// resistance and the ESC's maximum duty), Ω: 0.22, from T-MOTOR's own 100 % throttle test of
+/// this motor on 6S (15×5 CF prop: 22.87 V, 26.28 A, 7682 rpm; back-EMF 7682 / 450 = 17.07 V,
+/// so R = (22.87 − 17.07) / 26.28 = 0.22 Ω, 3.7 × the winding). An *effective* value; with the
+/// 60 mΩ winding alone the model over-predicts the full-throttle speed (9000 rpm).
+pub const MOTOR_RESISTANCE: f64 = 0.22;
+/// No-load current I_0 of the MN5006 KV450, A (data sheet: 0.9 A at 22 V); friction and iron
+/// losses as a constant torque `K_t I_0`.
+pub const MOTOR_NO_LOAD_CURRENT: f64 = 0.9;
+/// Current limit of the motor (and so of the ESC model), A (data sheet: 26 A peak for 180 s).
+pub const MOTOR_CURRENT_LIMIT: f64 = 26.0;
+/// Axial moment of inertia of one rotor, kg·m²: APC 13×10E 1.51e-4 (APC `13x10E-PERF.PE0`,
+/// "MOMENT OF INERTIA (Kg-M**2) = 0.000151") plus the MN5006 bell, magnets and shaft,
+/// *estimated* 2.3e-5 (≈ 36 g of magnet ring and back iron between r = 25.3 and 27.8 mm and an
+/// 8 g end cap; not measured) → 1.74e-4 (±15 %). Electromechanical time constant at hover:
+/// `J_r / (K_t²/R + 2Q/ω)` = 64 ms.
+pub const ROTOR_INERTIA: f64 = 1.51e-4 + 2.3e-5;
+/// Loaded voltage of the 6S LiPo pack, V: the value at which the model hovers at the paper's
+/// 43 % throttle with the constants above (Lu et al. §8.1 give the throttle, not the pack).
+/// Hover per rotor: 5.886 N at 3658 rpm (383.1 rad/s), Q = 0.1264 N·m, I = Q/K_t + I_0 =
+/// 6.86 A, so `V_m = K_e ω + R I` = 8.130 + 1.509 = 9.639 V and `V_bat = 9.639 / 0.43` =
+/// 22.42 V, 3.74 V per cell: a typical loaded 6S (4S cannot reach 43 %, see the propulsion
+/// header above). The propulsion tests check the hover throttle from this value.
+pub const SUPPLY_VOLTAGE: f64 = 22.42;
 
 #[cfg(test)]
 mod tests {

@@ -66,6 +66,12 @@ pub const ROTOR_INERTIA: Range = 1e-8..=1.0;
 pub const MOTOR_CONSTANT: Range = 1e-4..=10.0;
 /// Motor winding resistance, Ω.
 pub const MOTOR_RESISTANCE: Range = 1e-4..=100.0;
+/// A current that may be zero (a motor's no-load current), A.
+pub const CURRENT: Range = 0.0..=1e4;
+/// A current limit, A: at least 1 mA (a motor that can turn at all).
+pub const CURRENT_LIMIT: Range = 1e-3..=1e4;
+/// A total thrust given as a parameter (an initial thrust), N; 0 = none.
+pub const THRUST: Range = 0.0..=1e7;
 /// Supply (battery) voltage, V: a 1S cell is 3.7 V, large aircraft motors run on ≤ 1000 V.
 pub const SUPPLY_VOLTAGE: Range = 0.1..=1e4;
 /// Mean wind or gust, per component, m/s: the strongest gust on record is 113 m/s.
