@@ -493,6 +493,11 @@ impl<U: Unit> Instance<U> {
 
     pub fn exit_initialization(&mut self) -> Result<(), Error> {
         self.refresh()?;
+        if let Some(unit) = self.unit.as_mut() {
+            unit.exit_initialization(self.time, &mut self.values, &self.log)?;
+            self.stale = true;
+            self.refresh()?;
+        }
         self.log.event(&format!("initialized at t = {}", self.time));
         self.mode = match self.interface {
             Interface::ModelExchange => Mode::EventMode,

@@ -99,6 +99,19 @@ pub trait Unit: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
     /// states in `values`.
     fn evaluate(&mut self, time: f64, values: &mut Values, log: &Log) -> Result<(), Error>;
 
+    /// Called once as initialization ends (`fmi2ExitInitializationMode`), after the unit was
+    /// evaluated with the final parameters, inputs and start values: a unit may set its states
+    /// from its inputs here (a steady state at the inputs the master propagated). The layer
+    /// evaluates again afterwards, so the first outputs agree with the states.
+    fn exit_initialization(
+        &mut self,
+        _time: f64,
+        _values: &mut Values,
+        _log: &Log,
+    ) -> Result<(), Error> {
+        Ok(())
+    }
+
     /// Bring the states back onto their manifold after a Co-Simulation integration step
     /// (e.g. normalize a quaternion). Model Exchange leaves the states to the solver.
     fn project_states(&self, _values: &mut Values) {}

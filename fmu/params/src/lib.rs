@@ -5,12 +5,14 @@
 //! reference and reads them back into the model type.
 
 use fmu_export::model::Builder;
-use fmu_export::{Error, ModelInfo, Setup, Values, Vr, real, string};
+use fmu_export::{Error, ModelInfo, Setup, Values, Vr, boolean, integer, real, string};
 use nalgebra::{Matrix3, Vector3};
 use vtol_controllers::trajectory::{Trajectory, TrajectoryError};
 use vtol_models::honghu;
 use vtol_models::limits::{self, Range};
-use vtol_models::propulsion::PropulsionParams;
+use vtol_models::propulsion::{
+    ModelKind, MotorParams, PropellerParams, PropulsionModel, PropulsionParams,
+};
 use vtol_models::rigid_body::RigidBodyParams;
 use vtol_models::tailsitter_aero::{AeroError, AeroParams, AeroTable, TailsitterAero};
 
@@ -341,6 +343,54 @@ pub mod propulsion {
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
         Ok(params)
+    }
+}
+
+/// The physical propulsion model (`vtol_models::propulsion::{motor, propeller}`) and the model
+/// selector: `model` (Integer) at `base`, `torque_constant`, `motor_resistance`,
+/// `no_load_current`, `rotor_inertia`, `supply_voltage`, `current_limit` at `base+1..base+6`,
+/// `regenerative_braking` (Boolean) at `base+7`, `propeller_diameter`, `air_density` at
+/// `base+8`, `base+9`.
+pub mod motor_propeller {
+    use super::*;
+
+    pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
+        let m = MotorParams::honghu();
+        let p = PropellerParams::honghu();
+        info.var(integer("model", base, 1).min(0.0).max(1.0).describe("Propulsion model: 0 ideal (first-order lag time_constant, thrust linear in throttle, T = k_f w^2, Q = k_m w^2, no inflow; the ideal profile), 1 motor_propeller (DC motor on the battery driving the APC 13x10E in axial flow: C_T(J), C_P(J) of APC's data continued into windmilling)"))
+            .var(real("torque_constant", base + 1, "N.m/A").parameter().start(m.torque_constant).range(&limits::MOTOR_CONSTANT).describe("Motor torque constant K_t = back-EMF constant K_e = 60/(2 pi KV) (MN5006 KV450: 0.02122); model 1"))
+            .var(real("motor_resistance", base + 2, "Ohm").parameter().start(m.resistance).range(&limits::MOTOR_RESISTANCE).describe("Total resistance of the motor circuit (winding 0.060, ESC, wiring, pack): 0.22 from T-MOTOR's full-throttle test; model 1"))
+            .var(real("no_load_current", base + 3, "A").parameter().start(m.no_load_current).range(&limits::CURRENT).describe("No-load current I_0 (friction and iron losses as the torque K_t I_0; MN5006: 0.9 A); model 1"))
+            .var(real("rotor_inertia", base + 4, "kg.m2").parameter().start(m.rotor_inertia).range(&limits::ROTOR_INERTIA).describe("Axial inertia of propeller and motor bell J_r (APC 13x10E 1.51e-4 + bell 2.3e-5, estimated); J_r R / K_t^2 must be >= 1 ms; model 1"))
+            .var(real("supply_voltage", base + 5, "V").parameter().start(m.supply_voltage).range(&limits::SUPPLY_VOLTAGE).describe("Loaded battery voltage, V_m = throttle V_bat (6S; 22.42 V hovers at the paper's 43 %); model 1"))
+            .var(real("current_limit", base + 6, "A").parameter().start(m.current_limit).range(&limits::CURRENT_LIMIT).describe("Motor current limit (MN5006: 26 A for 180 s); model 1"))
+            .var(boolean("regenerative_braking", base + 7, m.regenerative_braking).describe("ESC lets the current reverse (active freewheeling): a throttle cut brakes the rotor; false: current >= 0, the propeller freewheels; model 1"))
+            .var(real("propeller_diameter", base + 8, "m").parameter().start(p.diameter).range(&limits::LENGTH).describe("Reference diameter of the APC 13x10E coefficients (12.95 in, APC's normalisation); model 1"))
+            .var(real("air_density", base + 9, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the propeller loads; model 1"))
+    }
+
+    /// The validated model with the geometry and ideal constants `rotors`; an error names the
+    /// parameter.
+    pub fn read(v: &Values, base: Vr, rotors: PropulsionParams) -> Result<PropulsionModel, Error> {
+        let model = PropulsionModel {
+            kind: ModelKind::from_index(v.integer(base)).map_err(|e| Error::new(e.to_string()))?,
+            rotors,
+            motor: MotorParams {
+                torque_constant: v.real(base + 1),
+                resistance: v.real(base + 2),
+                no_load_current: v.real(base + 3),
+                rotor_inertia: v.real(base + 4),
+                supply_voltage: v.real(base + 5),
+                current_limit: v.real(base + 6),
+                regenerative_braking: v.boolean(base + 7),
+            },
+            propeller: PropellerParams {
+                diameter: v.real(base + 8),
+                air_density: v.real(base + 9),
+            },
+        };
+        model.validate().map_err(|e| Error::new(e.to_string()))?;
+        Ok(model)
     }
 }
 
