@@ -11,10 +11,11 @@ HOVER_THROTTLE, MASS, G = 0.43, 2.4, 9.81
 
 
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
-def test_propulsion_hovers_at_043_and_lags_first_order(fmi_type):
+def test_ideal_propulsion_hovers_at_043_and_lags_first_order(fmi_type):
     res = simulate_fmu(fmu("tailsitter_propulsion"), fmi_type=fmi_type, stop_time=0.3, output_interval=0.001,
-                       start_values={f"motor_command[{i}]": 0.6 for i in (1, 2, 3, 4)})
-    # Starts at the hover speeds: thrust = m g; steps toward 0.6 with tau = 30 ms.
+                       start_values={"model": 0, "initial_thrust": MASS * G,
+                                     **{f"motor_command[{i}]": 0.6 for i in (1, 2, 3, 4)}})
+    # Model 0 starts at the hover speeds (initial_thrust = m g); steps toward 0.6 with tau = 30 ms.
     assert res["thrust"][0] == pytest.approx(MASS * G, rel=1e-9)
     w0, w_inf = res["rotor_speed[1]"][0], res["rotor_speed[1]"][0] * np.sqrt(0.6 / HOVER_THROTTLE)
     k = int(round(0.030 / 0.001))
@@ -22,6 +23,22 @@ def test_propulsion_hovers_at_043_and_lags_first_order(fmi_type):
     assert res["thrust"][-1] == pytest.approx(MASS * G * 0.6 / HOVER_THROTTLE, rel=1e-3)
     for i in (1, 2, 3):
         assert abs(res[f"torque[{i}]"][-1]) < 1e-9, "equal rotors: no torque"
+
+
+@pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
+def test_motor_propeller_hovers_at_043_and_loses_thrust_in_forward_flow(fmi_type):
+    # Default model 1, hover throttle: the weight, held.
+    res = simulate_fmu(fmu("tailsitter_propulsion"), fmi_type=fmi_type, stop_time=0.5, output_interval=0.001)
+    assert res["thrust"][0] == pytest.approx(MASS * G, rel=1e-9)
+    assert res["thrust"][-1] == pytest.approx(MASS * G, rel=2e-3)
+    # The same throttle with 18 m/s of air along x_b (attitude identity, flying north): the
+    # unloaded propellers speed up and give far less thrust (APC 13x10E past J = 0.8).
+    res = simulate_fmu(fmu("tailsitter_propulsion"), fmi_type=fmi_type, stop_time=1.0, output_interval=0.001,
+                       start_values={"attitude[1]": 1.0, "attitude[3]": 0.0, "velocity[1]": 18.0})
+    assert res["axial_airspeed"][-1] == pytest.approx(18.0)
+    assert res["rotor_speed[1]"][-1] > 1.03 * res["rotor_speed[1]"][0]
+    assert res["thrust"][-1] < 0.25 * MASS * G
+    assert res["advance_ratio[1]"][-1] > 0.8
 
 
 @pytest.mark.parametrize("fmi_type", ["CoSimulation", "ModelExchange"])
