@@ -14,6 +14,7 @@
 //!
 //! The loop works on precomputed index tables only: no allocation, hashing or strings per step.
 
+use std::collections::BTreeMap;
 use std::fmt;
 use std::str::FromStr;
 use std::time::{Duration, Instant};
@@ -161,117 +162,23 @@ impl<'s> Simulation<'s> {
     /// Instantiate every component and apply the start values (bindings, then `options`).
     pub fn new(system: &'s System, options: &Options) -> Result<Self> {
         logging::install();
-        let de = &system.structure.default_experiment;
-        let start_time = options.start_time.unwrap_or(de.start_time);
-        let stop_time = options
-            .stop_time
-            .or(de.stop_time)
-            .unwrap_or(DEFAULT_STOP_TIME.max(start_time));
-        let step = options
-            .step
-            .or(de.step_size)
-            .unwrap_or(crate::ssd::DEFAULT_STEP);
-        let algorithm = options.algorithm.or(de.algorithm).unwrap_or_default();
-        if !(step.is_finite() && step > 0.0) {
-            return Err(Error::Config(format!("step {step} must be positive")));
-        }
-        if !(start_time.is_finite() && stop_time.is_finite()) || stop_time < start_time {
-            return Err(Error::Config(format!(
-                "stop time {stop_time} must not be before start time {start_time}"
-            )));
-        }
-        let (n_steps, last_step) = time_grid(start_time, stop_time, step);
-
-        // Resolve start values before touching any FMU, so a typo fails fast and clearly.
-        let mut extra: Vec<Vec<(usize, &Value, &str)>> = vec![Vec::new(); system.components.len()];
-        for (name, value) in &options.start_values {
-            let (c, v) = split_qualified(name)
-                .ok_or_else(|| Error::Config(format!("'{name}': expected component.variable")))?;
-            let ci = system
-                .components
-                .iter()
-                .position(|p| p.name == c)
-                .ok_or_else(|| {
-                    Error::Config(format!(
-                        "'{name}': no component '{c}' (the system has {})",
-                        component_list(system)
-                    ))
-                })?;
-            let fmu = &system.fmus[system.components[ci].fmu];
-            let vi = fmu.index_of(v).ok_or_else(|| {
-                Error::Config(format!("'{name}': component '{c}' has no variable '{v}'"))
-            })?;
-            extra[ci].push((vi, value, name.as_str()));
-        }
-
+        let x = Experiment::resolve(system, options)?;
+        let (n_steps, last_step) = time_grid(x.start_time, x.stop_time, x.step);
+        let extra = resolve_start_values(system, options)?;
         logging::clear();
-        let mut slots = Vec::with_capacity(system.components.len());
-        for (ci, plan) in system.components.iter().enumerate() {
-            let fmu = &system.fmus[plan.fmu];
-            let serr = |m: String| Error::Setup {
-                component: plan.name.clone(),
-                message: m,
-            };
-            let mut inst = fmu
-                .import
-                .instantiate_cs(&plan.name, false, false)
-                .map_err(|e| {
-                    serr(logging::failure_text(
-                        &plan.name,
-                        &format!(
-                            "cannot instantiate {}: {}",
-                            fmu.path.display(),
-                            crate::fmu::fmi_error_text(&e)
-                        ),
-                    ))
-                })?;
-            let cats = fmu.error_categories();
-            if !cats.is_empty() {
-                // Errors and warnings only: `logAll` would log every step.
-                let _ = Common::set_debug_logging(&mut inst, true, &cats);
-            }
-            Common::setup_experiment(&mut inst, None, start_time, Some(stop_time)).map_err(
-                |e| {
-                    serr(logging::failure_text(
-                        &plan.name,
-                        &format!("fmi2SetupExperiment: {e:?}"),
-                    ))
-                },
-            )?;
-            for (vi, value) in &plan.bindings {
-                let var = &fmu.variables[*vi];
-                set_start_value(&mut inst, var, value).map_err(|m| {
-                    serr(logging::failure_text(
-                        &plan.name,
-                        &format!("parameter binding: {m}"),
-                    ))
-                })?;
-            }
-            for (vi, value, name) in &extra[ci] {
-                let var = &fmu.variables[*vi];
-                set_start_value(&mut inst, var, value).map_err(|m| {
-                    serr(logging::failure_text(&plan.name, &format!("{name}: {m}")))
-                })?;
-            }
-            slots.push(Slot {
-                inst,
-                in_real: vec![0.0; plan.in_real_vrs.len()],
-                in_int: vec![0; plan.in_int_vrs.len()],
-                in_bool: vec![0; plan.in_bool_vrs.len()],
-                out_int: vec![0; plan.out_int_vrs.len()],
-                out_bool: vec![0; plan.out_bool_vrs.len()],
-            });
-        }
+        let slots = (0..system.components.len())
+            .map(|ci| instantiate(system, ci, &x, &extra[ci]))
+            .collect::<Result<Vec<_>>>()?;
         Ok(Simulation {
             system,
             slots,
             signals: vec![0.0; system.signal_names.len()],
-            start_time,
-            stop_time,
-            step,
+            start_time: x.start_time,
+            stop_time: x.stop_time,
+            step: x.step,
             n_steps,
             last_step,
-            algorithm,
+            algorithm: x.algorithm,
             record_every: options.record_every.max(1),
             state: State::New,
             init_time: Duration::ZERO,
@@ -412,63 +319,290 @@ impl<'s> Simulation<'s> {
     }
 
     fn initialize_inner(&mut self) -> Result<()> {
-        let t0 = self.start_time;
-        for ci in 0..self.slots.len() {
-            Common::enter_initialization_mode(&mut self.slots[ci].inst)
-                .map_err(|e| self.fmu_error(ci, t0, "fmi2EnterInitializationMode", e))?;
-        }
-        // Inputs can be set and outputs read in initialization mode; doing it here lets the
-        // FMUs leave initialization with consistent inputs instead of their start values.
-        self.propagate()?;
-        for ci in 0..self.slots.len() {
-            Common::exit_initialization_mode(&mut self.slots[ci].inst)
-                .map_err(|e| self.fmu_error(ci, t0, "fmi2ExitInitializationMode", e))?;
-        }
-        self.propagate()
-    }
-
-    /// Read every output, then Gauss-Seidel passes of set-inputs/get-outputs until the signals
-    /// stop changing (at most one pass per component plus one, enough for any acyclic chain).
-    fn propagate(&mut self) -> Result<()> {
         let sys = self.system;
-        let t0 = self.start_time;
-        for (ci, plan) in sys.components.iter().enumerate() {
-            get_outputs(plan, &mut self.slots[ci], &mut self.signals)
-                .map_err(|e| self.fmu_error(ci, t0, "fmi2GetReal", e))?;
-        }
-        let mut previous = self.signals.clone();
-        for _ in 0..=sys.components.len() {
-            for &ci in &sys.order {
-                let plan = &sys.components[ci];
-                let slot = &mut self.slots[ci];
-                let r = match set_inputs(plan, slot, &self.signals) {
-                    Ok(()) => get_outputs(plan, slot, &mut self.signals),
-                    Err(e) => Err(e),
-                };
-                if let Err(e) = r {
-                    return Err(self.fmu_error(ci, t0, "initial propagation", e));
-                }
-            }
-            let same = previous
-                .iter()
-                .zip(&self.signals)
-                .all(|(a, b)| a.to_bits() == b.to_bits());
-            if same {
-                break;
-            }
-            previous.copy_from_slice(&self.signals);
-        }
-        Ok(())
+        let identity: Vec<usize> = (0..sys.components.len()).collect();
+        initialize_slots(
+            sys,
+            &sys.order,
+            &identity,
+            &mut self.slots,
+            &mut self.signals,
+            self.start_time,
+        )
     }
 
     fn fmu_error(&self, ci: usize, t: f64, call: &str, e: Fmi2Error) -> Error {
-        let name = &self.system.components[ci].name;
-        Error::Fmu {
-            component: name.clone(),
-            time: t,
-            message: logging::failure_text(name, &format!("{call} returned {e:?}")),
+        fmu_error(self.system, ci, t, call, e)
+    }
+}
+
+/// Start, stop, step and algorithm of a run: `options`, else the system's `DefaultExperiment`.
+struct Experiment {
+    start_time: f64,
+    stop_time: f64,
+    step: f64,
+    algorithm: Algorithm,
+}
+
+impl Experiment {
+    fn resolve(system: &System, options: &Options) -> Result<Experiment> {
+        let de = &system.structure.default_experiment;
+        let start_time = options.start_time.unwrap_or(de.start_time);
+        let stop_time = options
+            .stop_time
+            .or(de.stop_time)
+            .unwrap_or(DEFAULT_STOP_TIME.max(start_time));
+        let step = options
+            .step
+            .or(de.step_size)
+            .unwrap_or(crate::ssd::DEFAULT_STEP);
+        let algorithm = options.algorithm.or(de.algorithm).unwrap_or_default();
+        if !(step.is_finite() && step > 0.0) {
+            return Err(Error::Config(format!("step {step} must be positive")));
+        }
+        if !(start_time.is_finite() && stop_time.is_finite()) || stop_time < start_time {
+            return Err(Error::Config(format!(
+                "stop time {stop_time} must not be before start time {start_time}"
+            )));
+        }
+        Ok(Experiment {
+            start_time,
+            stop_time,
+            step,
+            algorithm,
+        })
+    }
+}
+
+/// A start value resolved to its component: (variable index, value, the name as given).
+type ResolvedStart<'a> = (usize, &'a Value, &'a str);
+
+/// Resolve the start values to components and variables before touching any FMU, so a typo
+/// fails fast and clearly. Indexed by component.
+fn resolve_start_values<'a>(
+    system: &System,
+    options: &'a Options,
+) -> Result<Vec<Vec<ResolvedStart<'a>>>> {
+    let mut extra: Vec<Vec<ResolvedStart<'a>>> = vec![Vec::new(); system.components.len()];
+    for (name, value) in &options.start_values {
+        let (c, v) = split_qualified(name)
+            .ok_or_else(|| Error::Config(format!("'{name}': expected component.variable")))?;
+        let ci = system
+            .components
+            .iter()
+            .position(|p| p.name == c)
+            .ok_or_else(|| {
+                Error::Config(format!(
+                    "'{name}': no component '{c}' (the system has {})",
+                    component_list(system)
+                ))
+            })?;
+        let fmu = &system.fmus[system.components[ci].fmu];
+        let vi = fmu.index_of(v).ok_or_else(|| {
+            Error::Config(format!("'{name}': component '{c}' has no variable '{v}'"))
+        })?;
+        extra[ci].push((vi, value, name.as_str()));
+    }
+    Ok(extra)
+}
+
+/// Instantiate component `ci`, set up the experiment, and apply its SSD bindings and then
+/// `extra`.
+fn instantiate(
+    system: &System,
+    ci: usize,
+    x: &Experiment,
+    extra: &[ResolvedStart<'_>],
+) -> Result<Slot> {
+    let plan = &system.components[ci];
+    let fmu = &system.fmus[plan.fmu];
+    let serr = |m: String| Error::Setup {
+        component: plan.name.clone(),
+        message: logging::failure_text(&plan.name, &m),
+    };
+    let mut inst = fmu
+        .import
+        .instantiate_cs(&plan.name, false, false)
+        .map_err(|e| {
+            serr(format!(
+                "cannot instantiate {}: {}",
+                fmu.path.display(),
+                crate::fmu::fmi_error_text(&e)
+            ))
+        })?;
+    let cats = fmu.error_categories();
+    if !cats.is_empty() {
+        // Errors and warnings only: `logAll` would log every step.
+        let _ = Common::set_debug_logging(&mut inst, true, &cats);
+    }
+    Common::setup_experiment(&mut inst, None, x.start_time, Some(x.stop_time))
+        .map_err(|e| serr(format!("fmi2SetupExperiment: {e:?}")))?;
+    for (vi, value) in &plan.bindings {
+        set_start_value(&mut inst, &fmu.variables[*vi], value)
+            .map_err(|m| serr(format!("parameter binding: {m}")))?;
+    }
+    for (vi, value, name) in extra {
+        set_start_value(&mut inst, &fmu.variables[*vi], value)
+            .map_err(|m| serr(format!("{name}: {m}")))?;
+    }
+    Ok(Slot {
+        inst,
+        in_real: vec![0.0; plan.in_real_vrs.len()],
+        in_int: vec![0; plan.in_int_vrs.len()],
+        in_bool: vec![0; plan.in_bool_vrs.len()],
+        out_int: vec![0; plan.out_int_vrs.len()],
+        out_bool: vec![0; plan.out_bool_vrs.len()],
+    })
+}
+
+/// Enter and exit initialization mode for the components `order` (Gauss-Seidel order;
+/// `slots[slot_of[ci]]` is component `ci`'s instance), propagating outputs to inputs inside
+/// initialization mode and once more after it.
+fn initialize_slots(
+    sys: &System,
+    order: &[usize],
+    slot_of: &[usize],
+    slots: &mut [Slot],
+    signals: &mut [f64],
+    t0: f64,
+) -> Result<()> {
+    for &ci in order {
+        Common::enter_initialization_mode(&mut slots[slot_of[ci]].inst)
+            .map_err(|e| fmu_error(sys, ci, t0, "fmi2EnterInitializationMode", e))?;
+    }
+    // Inputs can be set and outputs read in initialization mode; doing it here lets the
+    // FMUs leave initialization with consistent inputs instead of their start values.
+    propagate(sys, order, slot_of, slots, signals, t0)?;
+    for &ci in order {
+        Common::exit_initialization_mode(&mut slots[slot_of[ci]].inst)
+            .map_err(|e| fmu_error(sys, ci, t0, "fmi2ExitInitializationMode", e))?;
+    }
+    propagate(sys, order, slot_of, slots, signals, t0)
+}
+
+/// Read every output, then Gauss-Seidel passes of set-inputs/get-outputs until the signals
+/// stop changing (at most one pass per component plus one, enough for any acyclic chain).
+fn propagate(
+    sys: &System,
+    order: &[usize],
+    slot_of: &[usize],
+    slots: &mut [Slot],
+    signals: &mut [f64],
+    t0: f64,
+) -> Result<()> {
+    for &ci in order {
+        get_outputs(&sys.components[ci], &mut slots[slot_of[ci]], signals)
+            .map_err(|e| fmu_error(sys, ci, t0, "fmi2GetReal", e))?;
+    }
+    let mut previous = signals.to_vec();
+    for _ in 0..=order.len() {
+        for &ci in order {
+            let plan = &sys.components[ci];
+            let slot = &mut slots[slot_of[ci]];
+            let r = match set_inputs(plan, slot, signals) {
+                Ok(()) => get_outputs(plan, slot, signals),
+                Err(e) => Err(e),
+            };
+            if let Err(e) = r {
+                return Err(fmu_error(sys, ci, t0, "initial propagation", e));
+            }
+        }
+        let same = previous
+            .iter()
+            .zip(signals.iter())
+            .all(|(a, b)| a.to_bits() == b.to_bits());
+        if same {
+            break;
+        }
+        previous.copy_from_slice(signals);
+    }
+    Ok(())
+}
+
+fn fmu_error(sys: &System, ci: usize, t: f64, call: &str, e: Fmi2Error) -> Error {
+    let name = &sys.components[ci].name;
+    Error::Fmu {
+        component: name.clone(),
+        time: t,
+        message: logging::failure_text(name, &format!("{call} returned {e:?}")),
+    }
+}
+
+/// The outputs of the components `targets` at the start time, as their FMUs give them after
+/// initialization, without a step: only `targets` and the components upstream of them (through
+/// the system's connections) are instantiated, with the SSD bindings and `options`' start
+/// values. This is how a scenario reads a reference unit's state at `t0` to start the plant
+/// in it (ARCHITECTURE.md §7). Keys are `<component>.<variable>`.
+pub fn initial_outputs(
+    system: &System,
+    options: &Options,
+    targets: &[&str],
+) -> Result<BTreeMap<String, f64>> {
+    logging::install();
+    let x = Experiment::resolve(system, options)?;
+    let members = upstream_of(system, targets)?;
+    let extra = resolve_start_values(system, options)?;
+    logging::clear();
+    let mut slot_of = vec![usize::MAX; system.components.len()];
+    let mut slots = Vec::with_capacity(members.len());
+    for &ci in &members {
+        slot_of[ci] = slots.len();
+        slots.push(instantiate(system, ci, &x, &extra[ci])?);
+    }
+    let mut signals = vec![0.0; system.signal_names.len()];
+    initialize_slots(
+        system,
+        &members,
+        &slot_of,
+        &mut slots,
+        &mut signals,
+        x.start_time,
+    )?;
+    for s in &mut slots {
+        let _ = Common::terminate(&mut s.inst);
+    }
+    let mut out = BTreeMap::new();
+    for &ci in &members {
+        let plan = &system.components[ci];
+        let n = plan.out_real_vrs.len() + plan.out_int_vrs.len() + plan.out_bool_vrs.len();
+        for i in plan.signal_offset..plan.signal_offset + n {
+            out.insert(system.signal_names[i].clone(), signals[i]);
         }
     }
+    Ok(out)
+}
+
+/// `targets` and every component that drives one of them, directly or through others, in
+/// Gauss-Seidel order.
+fn upstream_of(system: &System, targets: &[&str]) -> Result<Vec<usize>> {
+    let index = |name: &str| system.components.iter().position(|c| c.name == name);
+    let mut member = vec![false; system.components.len()];
+    for t in targets {
+        let ci = index(t).ok_or_else(|| {
+            Error::Config(format!(
+                "no component '{t}' (the system has {})",
+                component_list(system)
+            ))
+        })?;
+        member[ci] = true;
+    }
+    loop {
+        let mut grew = false;
+        for c in &system.structure.connections {
+            let (s, e) = (index(&c.start_element), index(&c.end_element));
+            if let (Some(s), Some(e)) = (s, e)
+                && member[e]
+                && !member[s]
+            {
+                member[s] = true;
+                grew = true;
+            }
+        }
+        if !grew {
+            break;
+        }
+    }
+    Ok(system.order.iter().copied().filter(|&ci| member[ci]).collect())
 }
 
 /// Number of steps and the size of the last one: `h` throughout when `h` divides the span (to
