@@ -565,8 +565,12 @@ pub fn initial_outputs(
     for &ci in &members {
         let plan = &system.components[ci];
         let n = plan.out_real_vrs.len() + plan.out_int_vrs.len() + plan.out_bool_vrs.len();
-        for i in plan.signal_offset..plan.signal_offset + n {
-            out.insert(system.signal_names[i].clone(), signals[i]);
+        let range = plan.signal_offset..plan.signal_offset + n;
+        for (name, x) in system.signal_names[range.clone()]
+            .iter()
+            .zip(&signals[range])
+        {
+            out.insert(name.clone(), *x);
         }
     }
     Ok(out)
@@ -602,7 +606,12 @@ fn upstream_of(system: &System, targets: &[&str]) -> Result<Vec<usize>> {
             break;
         }
     }
-    Ok(system.order.iter().copied().filter(|&ci| member[ci]).collect())
+    Ok(system
+        .order
+        .iter()
+        .copied()
+        .filter(|&ci| member[ci])
+        .collect())
 }
 
 /// Number of steps and the size of the last one: `h` throughout when `h` divides the span (to

@@ -122,7 +122,12 @@ fn assert_close(what: &str, got: &[f64], want: &[f64], tol: f64) {
 /// its own sign convention for the quaternion it is given).
 fn assert_same_attitude(what: &str, got: &[f64], want: &[f64], tol: f64) {
     let neg: Vec<f64> = want.iter().map(|x| -x).collect();
-    let d = |w: &[f64]| got.iter().zip(w).map(|(a, b)| (a - b).abs()).fold(0.0, f64::max);
+    let d = |w: &[f64]| {
+        got.iter()
+            .zip(w)
+            .map(|(a, b)| (a - b).abs())
+            .fold(0.0, f64::max)
+    };
     let want = if d(want) <= d(&neg) { want } else { &neg[..] };
     assert_close(what, got, want, tol);
 }
@@ -213,7 +218,11 @@ fn scenarios_that_do_not_start_in_the_default_hover_start_at_speed() {
         let report = fly_briefly(&scenarios_dir().join(format!("{name}.toml")), vec![]);
         let rec = &report.run.as_ref().unwrap().recording;
         let v = Vector3::from_column_slice(&first(rec, "dynamics.velocity", 3));
-        assert!((v.norm() - speed).abs() < 1e-9, "{name}: |v0| = {}", v.norm());
+        assert!(
+            (v.norm() - speed).abs() < 1e-9,
+            "{name}: |v0| = {}",
+            v.norm()
+        );
     }
     let report = fly_briefly(
         &scenarios_dir().join("mpc_inverted_transition_ideal.toml"),
@@ -232,7 +241,10 @@ fn offset_start_is_applied_to_the_reference() {
     if !fmus_built() {
         return;
     }
-    let report = fly_briefly(&scenarios_dir().join("mpc_recovery_hover_ideal.toml"), vec![]);
+    let report = fly_briefly(
+        &scenarios_dir().join("mpc_recovery_hover_ideal.toml"),
+        vec![],
+    );
     let rec = &report.run.as_ref().unwrap().recording;
     let p_ref = first(rec, "flatness.position_ref", 3);
     let want: Vec<f64> = p_ref
@@ -240,12 +252,7 @@ fn offset_start_is_applied_to_the_reference() {
         .zip([0.6, 0.0, -0.8])
         .map(|(p, d)| p + d)
         .collect();
-    assert_close(
-        "position",
-        &first(rec, "dynamics.position", 3),
-        &want,
-        1e-9,
-    );
+    assert_close("position", &first(rec, "dynamics.position", 3), &want, 1e-9);
     assert_close("position", &want, &[0.6, 0.0, -50.8], 1e-9);
     // The hover attitude pitched a further 20° about y_b: (cos 55°, 0, sin 55°, 0).
     let (c, s) = (55f64.to_radians().cos(), 55f64.to_radians().sin());
@@ -290,12 +297,10 @@ fn explicit_start_values_win_over_the_reference() {
     }
     let dir = tempfile::tempdir().unwrap();
     let path = temp_scenario(dir.path(), "mpc_banked_turn_ideal", "");
-    let text = std::fs::read_to_string(&path)
-        .unwrap()
-        .replace(
-            "[parameters]\n",
-            "[parameters]\n\"dynamics.position[1]\" = 3.0\n\"dynamics.velocity[2]\" = 0.5\n",
-        );
+    let text = std::fs::read_to_string(&path).unwrap().replace(
+        "[parameters]\n",
+        "[parameters]\n\"dynamics.position[1]\" = 3.0\n\"dynamics.velocity[2]\" = 0.5\n",
+    );
     std::fs::write(&path, text).unwrap();
     let set = vec![("dynamics.position[2]".to_owned(), Value::Real(-2.0))];
     let report = fly_briefly(&path, set);
@@ -394,8 +399,7 @@ fn initial_outputs_instantiate_the_source_and_what_drives_it() {
     assert!((out["flatness.velocity_ref[1]"] - 15.0).abs() < 1e-9);
     assert_eq!(out["flatness.position_ref[3]"], -50.0);
     // In the feedforward system the dynamics are driven by the flatness unit and the air.
-    let ff =
-        System::load(workspace().join("examples/systems/tailsitter_feedforward.ssd")).unwrap();
+    let ff = System::load(workspace().join("examples/systems/tailsitter_feedforward.ssd")).unwrap();
     let out = vtol::master::initial_outputs(&ff, &Options::default(), &["dynamics"]).unwrap();
     for c in ["flatness", "dynamics", "aero", "wind"] {
         assert!(out.keys().any(|k| k.starts_with(&format!("{c}."))), "{c}");
@@ -411,9 +415,10 @@ fn reference_start_without_a_source_component_is_an_error_naming_it() {
     }
     let dir = tempfile::tempdir().unwrap();
     let path = temp_scenario(dir.path(), "mpc_banked_turn_ideal", "");
-    let text = std::fs::read_to_string(&path)
-        .unwrap()
-        .replace("[parameters]", "[start]\nsource = \"planner\"\n\n[parameters]");
+    let text = std::fs::read_to_string(&path).unwrap().replace(
+        "[parameters]",
+        "[start]\nsource = \"planner\"\n\n[parameters]",
+    );
     std::fs::write(&path, text).unwrap();
     let s = Scenario::load(&path).unwrap();
     let system = System::load(s.system_path()).unwrap();
@@ -426,7 +431,10 @@ fn reference_start_without_a_source_component_is_an_error_naming_it() {
     std::fs::write(&path, text).unwrap();
     let s = Scenario::load(&path).unwrap();
     let err = s.start_values(&system, &[]).unwrap_err().to_string();
-    assert!(err.contains("'planner'") && err.contains("[start]"), "{err}");
+    assert!(
+        err.contains("'planner'") && err.contains("[start]"),
+        "{err}"
+    );
 }
 
 // ---- Parsing: no FMUs needed ----
@@ -475,11 +483,23 @@ fn start_table_parses_with_its_defaults() {
 #[test]
 fn malformed_start_table_is_an_error_naming_the_key() {
     let cases: [(&str, &[&str]); 9] = [
-        ("[start]\npositon_offset = [1.0, 0.0, 0.0]\n", &["positon_offset"]),
-        ("[start]\nposition_offset = [1.0, 0.0]\n", &["position_offset"]),
-        ("[start]\nattitude_offset_deg = 20.0\n", &["attitude_offset_deg"]),
+        (
+            "[start]\npositon_offset = [1.0, 0.0, 0.0]\n",
+            &["positon_offset"],
+        ),
+        (
+            "[start]\nposition_offset = [1.0, 0.0]\n",
+            &["position_offset"],
+        ),
+        (
+            "[start]\nattitude_offset_deg = 20.0\n",
+            &["attitude_offset_deg"],
+        ),
         ("[start]\nfrom = \"sideways\"\n", &["from", "sideways"]),
-        ("[start]\nvelocity_offset = [nan, 0.0, 0.0]\n", &["velocity_offset", "finite"]),
+        (
+            "[start]\nvelocity_offset = [nan, 0.0, 0.0]\n",
+            &["velocity_offset", "finite"],
+        ),
         ("[start]\nfrom = \"trim\"\n", &["from", "[trim]"]),
         (
             "[start]\nfrom = \"reference\"\n[trim]\nkind = \"hover\"\n",
@@ -533,6 +553,9 @@ fn an_attitude_offset_rotates_about_the_reference_body_axes() {
     assert_eq!(hover.offset_by(&StartSpec::default()), hover);
     let values = hover.start_values("dynamics");
     assert_eq!(values.len(), 13);
-    assert_eq!(values[2], ("dynamics.position[3]".into(), Value::Real(-50.0)));
+    assert_eq!(
+        values[2],
+        ("dynamics.position[3]".into(), Value::Real(-50.0))
+    );
     assert_eq!(values[6].0, "dynamics.attitude[1]");
 }

@@ -339,12 +339,13 @@ fn fmu_setup_error_carries_the_fmu_message() {
 fn fmu_failure_mid_run_keeps_the_rows_and_says_where() {
     let Some(_) = fmu_dir() else { return };
     let out = tempfile::tempdir().unwrap();
-    // An absurd torque makes the rigid body blow up within a few steps.
+    // The largest torque the dynamics accepts (its declared range) spins the body past what
+    // the aerodynamics accept within the first step.
     let report = runner::run(&RunRequest {
         target: plant_ssd(),
         out_dir: Some(out.path().to_path_buf()),
         stop_time: Some(1.0),
-        set: vec![set("dynamics.torque[1]", 1e300)],
+        set: vec![set("dynamics.torque[1]", 1e7)],
         no_plot: true,
         ..Default::default()
     })
