@@ -31,6 +31,8 @@ use serde::{Deserialize, Serialize};
 use vtol_models::honghu;
 use vtol_models::limits::{self, Range};
 use vtol_models::propulsion::{self, MixResult, Mixer, PropulsionError, PropulsionParams};
+use vtol_models::tailsitter_aero::TailsitterAero;
+use vtol_models::trim;
 
 /// A parameter that failed [`RateParams::validate`].
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
@@ -76,6 +78,161 @@ pub struct RateParams {
     pub hover_throttle: f64,
     /// The controller's model of the propulsion, used for mixing.
     pub propulsion: PropulsionParams,
+    /// Airspeed schedule of the airframe's own rate-induced moments (off in the hover band).
+    pub airspeed: AirspeedSchedule,
+}
+
+/// Bound on α̂, rad: beyond it the linear airframe model is no longer meaningful.
+const MAX_ALPHA_ESTIMATE: f64 = 0.5;
+
+/// Number of airspeed breakpoints of an [`AirspeedSchedule`].
+pub const SCHEDULE_POINTS: usize = 5;
+
+/// Airspeed scheduling of the rate loop by the airframe's rate-induced aerodynamic moments.
+///
+/// # Why not PX4's `(V_trim/V)²`
+/// PX4's fixed-wing rate controller multiplies its gains by `(V_trim/V)²` (feedback) and
+/// `V_trim/V` (feed-forward) (`src/modules/fw_rate_control/FixedwingRateControl.cpp`,
+/// `FW_ARSP_SCALE_EN`, "enable for planes (aerodynamic surfaces)"): the torque of a control
+/// surface grows with the dynamic pressure, so the loop gain is held by dividing it out. Here
+/// the torques come from rotor thrust differences (pitch about `y_b`, yaw about `z_b`) and
+/// rotor drag torques (roll about `x_b`), which do not scale with dynamic pressure: the
+/// control effectiveness `max_torque / J` is the same at every airspeed, and dividing the gains
+/// by `(V/V_trim)²` would halve the hover loop gain at 1.4 V_trim. What does change is the
+/// *plant*: the airframe opposes its own rotation with moments that grow with airspeed,
+///
+/// `ΔM_x = −c_x p`, `ΔM_y = −c_y q − k_y Δα`, `ΔM_z = −c_z r`,
+///
+/// the rate damping `c = ½ρVS (b²/2 |C_lp|, c̄²/2 |C_mq|, b²/2 |C_nr|)` (∝ V) and the pitch
+/// stiffness `k_y = −∂M_y/∂α = q̄ S c̄ |C_mα|` (∝ V²), where the angle of attack follows a
+/// pitch rotation as in the short-period approximation, `Δα̇ = q − Z_α Δα`,
+/// `Z_α = (∂L/∂α + T cos α)/(m V)` (∝ V; the flight path turns with the lift). For Hong Hu
+/// at the 18 m/s trim: c = (0.43, 0.0095, 0.034) N·m·s, k_y = 0.79 N·m/rad, Z_α = 1.8 1/s;
+/// per unit inertia the roll damping (4.9 1/s) and the pitch spring (23 1/s²) are of the
+/// order of the 20 rad/s crossover, and the hover-tuned loop answers a rate step at 20 m/s
+/// with a slow tail (89 % after 1 s instead of a 5 % overshoot).
+///
+/// # The scaling
+/// The loop adds back what the airframe takes away, estimated from the measured rate:
+/// `u += (c ω + (0, k_y α̂, 0)) / max_torque`, `α̂` integrating `α̂̇ = q − Z_α α̂` (exact
+/// discretisation, bounded to ±0.5 rad and reset in the hover band). With the model exact the
+/// closed loop then sees the hover plant `max_torque / (J s)` at every airspeed, so it keeps
+/// the hover design's poles and overshoot: on the measurement path the proportional gain drops
+/// by `c/max_torque` (the airframe supplies that damping) and an integral-like term drops by
+/// the stiffness, while the command path is untouched. `c`, `k_y`, `Z_α` are tabulated at the
+/// trims of `vtol_models::trim::level_flight` and interpolated linearly in the airspeed
+/// (clamped to the table's range), so the change of the trim angle of attack (80° at 6 m/s,
+/// 48° at 12 m/s, 13° at 18 m/s) is kept.
+///
+/// Sideslip stiffness (weathercock `C_nβ`, dihedral `C_lβ`) is *not* compensated: the
+/// sideslip of a rate about `z_b` depends on whether the lift turns the flight path (in a
+/// coordinated turn it does and β stays 0), which the measured rate alone cannot tell. Its
+/// restoring moment is left to the integrators, as in hover.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct AirspeedSchedule {
+    /// Weight of the compensation, 0..1 (0: the hover loop at every airspeed).
+    pub blend: f64,
+    /// Hover band, m/s: at and below it the loop is exactly the hover loop (Lu et al.'s PIDs).
+    pub airspeed_min: f64,
+    /// Breakpoints, m/s, strictly increasing.
+    pub breakpoints: [f64; SCHEDULE_POINTS],
+    /// Rate damping `c` per axis at each breakpoint, N·m per rad/s.
+    pub damping: [[f64; 3]; SCHEDULE_POINTS],
+    /// Pitch stiffness `k_y = −∂M_y/∂α` at each breakpoint, N·m/rad.
+    pub pitch_stiffness: [f64; SCHEDULE_POINTS],
+    /// Rate `Z_α` at which the angle of attack returns after a pitch rotation, 1/s.
+    pub alpha_washout: [f64; SCHEDULE_POINTS],
+}
+
+/// Airframe derivatives at one airspeed, interpolated from an [`AirspeedSchedule`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct AirframeDerivatives {
+    pub damping: [f64; 3],
+    pub pitch_stiffness: f64,
+    pub alpha_washout: f64,
+}
+
+impl AirspeedSchedule {
+    /// Default breakpoints, m/s: hover and the level trims of Lu et al. Fig. 16's range.
+    pub const BREAKPOINTS: [f64; SCHEDULE_POINTS] = [0.0, 6.0, 12.0, 18.0, 24.0];
+    /// Default hover band, m/s: below it the flatness reference treats the vehicle as hovering
+    /// (its `v_min` is 0.5 m/s) and the rotor-induced flow dominates the free stream.
+    pub const HOVER_BAND: f64 = 1.0;
+
+    /// Off: the hover loop at every airspeed.
+    pub fn off() -> Self {
+        Self {
+            blend: 0.0,
+            airspeed_min: Self::HOVER_BAND,
+            breakpoints: Self::BREAKPOINTS,
+            damping: [[0.0; 3]; SCHEDULE_POINTS],
+            pitch_stiffness: [0.0; SCHEDULE_POINTS],
+            alpha_washout: [0.0; SCHEDULE_POINTS],
+        }
+    }
+
+    /// The derivatives of `aero` at the level trims of [`Self::BREAKPOINTS`] (hover at 0):
+    /// damping from the damping derivatives, `k_y` by a central difference of the pitching
+    /// moment in α at the trim, `Z_α` from the lift slope there and the trim thrust.
+    pub fn from_aero(aero: &TailsitterAero, mass: f64) -> Self {
+        let mut s = Self {
+            blend: 1.0,
+            ..Self::off()
+        };
+        let g = Vector3::new(0.0, 0.0, honghu::GRAVITY);
+        for (k, &v) in Self::BREAKPOINTS.iter().enumerate() {
+            let Ok(t) = trim::level_flight(aero, mass, &g, v, 0.0) else {
+                continue; // V = 0 (hover: no airframe moments) or no trim: nothing to add
+            };
+            let p = &aero.params;
+            let damp = 0.5 * p.air_density * v * p.wing_area;
+            s.damping[k] = [
+                -damp * 0.5 * p.span * p.span * p.roll_damping,
+                -damp * 0.5 * p.mean_chord * p.mean_chord * p.pitch_damping,
+                -damp * 0.5 * p.span * p.span * p.yaw_damping,
+            ];
+            let qs = 0.5 * p.air_density * v * v * p.wing_area;
+            let e = 1e-4;
+            let coeff = |a: f64| aero.table.coefficients(a, 0.0);
+            let (hi, lo) = (coeff(t.angle_of_attack + e), coeff(t.angle_of_attack - e));
+            if t.angle_of_attack > honghu::STALL_ANGLE {
+                continue; // thrust-borne: Δα̇ = q − Z_α Δα does not describe the flow
+            }
+            s.pitch_stiffness[k] = -qs * p.mean_chord * (hi.pitch - lo.pitch) / (2.0 * e);
+            let lift_slope = qs * (hi.lift - lo.lift) / (2.0 * e);
+            s.alpha_washout[k] =
+                ((lift_slope + t.thrust * t.angle_of_attack.cos()) / (mass * v)).max(0.0);
+        }
+        s
+    }
+
+    /// The derivatives at `airspeed` (linear in the airspeed between breakpoints, held beyond
+    /// the ends), times `blend`; zero in the hover band.
+    pub fn at(&self, airspeed: f64) -> AirframeDerivatives {
+        let zero = AirframeDerivatives {
+            damping: [0.0; 3],
+            pitch_stiffness: 0.0,
+            alpha_washout: 0.0,
+        };
+        if !(airspeed > self.airspeed_min) || self.blend == 0.0 {
+            return zero;
+        }
+        let b = &self.breakpoints;
+        let v = airspeed.clamp(b[0], b[SCHEDULE_POINTS - 1]);
+        let j = (1..SCHEDULE_POINTS)
+            .find(|&j| v <= b[j])
+            .unwrap_or(SCHEDULE_POINTS - 1);
+        let w = (v - b[j - 1]) / (b[j] - b[j - 1]);
+        let lerp = |a: f64, c: f64| a + w * (c - a);
+        AirframeDerivatives {
+            damping: std::array::from_fn(|i| {
+                self.blend * lerp(self.damping[j - 1][i], self.damping[j][i])
+            }),
+            pitch_stiffness: self.blend
+                * lerp(self.pitch_stiffness[j - 1], self.pitch_stiffness[j]),
+            alpha_washout: lerp(self.alpha_washout[j - 1], self.alpha_washout[j]),
+        }
+    }
 }
 
 /// Rate-loop crossover the default gains are designed for, rad/s: well below the 400 Hz
@@ -90,13 +247,17 @@ impl RateParams {
         let prop = PropulsionParams::honghu();
         let authority = propulsion::torque_authority(&prop, honghu::MASS * honghu::GRAVITY);
         let j = honghu::inertia().diagonal();
-        Self::design(
-            CROSSOVER_BANDWIDTH,
-            honghu::MOTOR_TIME_CONSTANT,
-            &[j.x, j.y, j.z],
-            &[authority.x, authority.y, authority.z],
-            prop,
-        )
+        let schedule = AirspeedSchedule::from_aero(&TailsitterAero::honghu(), honghu::MASS);
+        Self {
+            airspeed: schedule,
+            ..Self::design(
+                CROSSOVER_BANDWIDTH,
+                honghu::MOTOR_TIME_CONSTANT,
+                &[j.x, j.y, j.z],
+                &[authority.x, authority.y, authority.z],
+                prop,
+            )
+        }
     }
 
     /// The "ideal" profile (ARCHITECTURE.md §10): 1 kHz, gains designed for the 5 ms motor lag.
@@ -105,6 +266,7 @@ impl RateParams {
         let j = honghu::inertia().diagonal();
         Self {
             sample_period: honghu::RATE_LOOP_PERIOD_IDEAL,
+            airspeed: nominal.airspeed,
             ..Self::design(
                 CROSSOVER_BANDWIDTH,
                 honghu::MOTOR_TIME_CONSTANT_IDEAL,
@@ -157,6 +319,7 @@ impl RateParams {
             max_torque: *max_torque,
             hover_throttle: honghu::HOVER_THROTTLE,
             propulsion,
+            airspeed: AirspeedSchedule::off(),
         }
     }
 
@@ -225,6 +388,45 @@ impl RateParams {
             "",
         )?;
         self.propulsion.validate()?;
+        self.airspeed.validate()
+    }
+}
+
+impl AirspeedSchedule {
+    /// Range of `blend` (0 = off, 1 = the full airframe model).
+    pub const BLEND: Range = 0.0..=1.0;
+    /// Range of the breakpoints and of `airspeed_min`, m/s.
+    pub const AIRSPEED: Range = 0.0..=1e4;
+    /// Range of the tabulated damping (N·m·s/rad), stiffness (N·m/rad) and washout (1/s).
+    pub const DERIVATIVE: Range = 0.0..=1e4;
+
+    /// Checks every field against its range and the breakpoints for strict increase; the
+    /// error names the field.
+    pub fn validate(&self) -> Result<(), RateError> {
+        let check = |field: &'static str, v: f64, range: &Range| {
+            limits::check(v, range, "").map_err(|r| invalid(field, v.to_string(), r))
+        };
+        check("airspeed_blend", self.blend, &Self::BLEND)?;
+        check("airspeed_min", self.airspeed_min, &Self::AIRSPEED)?;
+        for &v in &self.breakpoints {
+            check("schedule_airspeed", v, &Self::AIRSPEED)?;
+        }
+        if self.breakpoints.windows(2).any(|w| w[1] <= w[0]) {
+            return Err(invalid(
+                "schedule_airspeed",
+                format!("{:?}", self.breakpoints),
+                "the breakpoints must increase strictly",
+            ));
+        }
+        for &v in self.damping.iter().flatten() {
+            check("aero_damping", v, &Self::DERIVATIVE)?;
+        }
+        for &v in &self.pitch_stiffness {
+            check("pitch_stiffness", v, &Self::DERIVATIVE)?;
+        }
+        for &v in &self.alpha_washout {
+            check("alpha_washout", v, &Self::DERIVATIVE)?;
+        }
         Ok(())
     }
 }
@@ -254,6 +456,10 @@ pub struct RateState {
     pub derivative: [f64; 3],
     /// Previous valid measurement, rad/s (`None` before the first sample).
     pub previous_measurement: Option<[f64; 3]>,
+    /// Estimated change of the angle of attack by the pitch rotation, α̂ of
+    /// [`AirspeedSchedule`], rad (0 in the hover band).
+    #[serde(default)]
+    pub alpha_estimate: f64,
     /// Last output, held on invalid input.
     pub last_output: RateOutput,
 }
@@ -266,6 +472,7 @@ impl Default for RateState {
             filtered_command: [0.0; 3],
             derivative: [0.0; 3],
             previous_measurement: None,
+            alpha_estimate: 0.0,
             last_output: RateOutput {
                 motor_command: [0.0; 4],
                 torque_cmd: Vector3::zeros(),
@@ -329,11 +536,23 @@ impl RateController {
         thrust_accel_cmd: f64,
         omega_meas: &Vector3<f64>,
     ) -> RateOutput {
+        self.update_at_airspeed(omega_cmd, thrust_accel_cmd, omega_meas, 0.0)
+    }
+
+    /// [`update`](Self::update) at the measured airspeed `airspeed` (m/s).
+    pub fn update_at_airspeed(
+        &mut self,
+        omega_cmd: &Vector3<f64>,
+        thrust_accel_cmd: f64,
+        omega_meas: &Vector3<f64>,
+        airspeed: f64,
+    ) -> RateOutput {
         let finite = omega_cmd
             .iter()
             .chain(omega_meas.iter())
             .all(|x| x.is_finite())
-            && thrust_accel_cmd.is_finite();
+            && thrust_accel_cmd.is_finite()
+            && airspeed.is_finite();
         if !finite {
             return RateOutput {
                 input_invalid: true,
@@ -364,6 +583,28 @@ impl RateController {
             s.derivative[i] = (p.d_filter * s.derivative[i] - p.kd[i] * (omega_meas[i] - prev[i]))
                 / (p.d_filter + h);
             u[i] = p.kp[i] * e[i] + s.integral[i] + s.derivative[i];
+        }
+        // The airframe's rate-induced moments, added back (AirspeedSchedule).
+        let air = p.airspeed.at(airspeed);
+        if air.pitch_stiffness > 0.0 {
+            let decay = (-air.alpha_washout * h).exp();
+            let gain = if air.alpha_washout > 0.0 {
+                (1.0 - decay) / air.alpha_washout
+            } else {
+                h
+            };
+            s.alpha_estimate = (decay * s.alpha_estimate + gain * omega_meas.y)
+                .clamp(-MAX_ALPHA_ESTIMATE, MAX_ALPHA_ESTIMATE);
+        } else {
+            s.alpha_estimate = 0.0;
+        }
+        for i in 0..3 {
+            let stiffness = if i == 1 {
+                air.pitch_stiffness * s.alpha_estimate
+            } else {
+                0.0
+            };
+            u[i] += (air.damping[i] * omega_meas[i] + stiffness) / p.max_torque[i];
         }
         let u_sat = u.map(|v| v.clamp(-1.0, 1.0));
         let torque_cmd = Vector3::from_fn(|i, _| u_sat[i] * p.max_torque[i]);

@@ -8,12 +8,13 @@ use fmu_export::{
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
 use unit_params::Ranged;
-use vtol_controllers::rate::{RateController, RateParams};
+use vtol_controllers::rate::{AirspeedSchedule, RateController, RateParams, SCHEDULE_POINTS};
 use vtol_models::limits;
 
 const ANGULAR_VELOCITY_CMD: Vr = 0;
 const THRUST_ACCEL_CMD: Vr = 3;
 const ANGULAR_VELOCITY: Vr = 4;
+const AIRSPEED: Vr = 7;
 const MOTOR_COMMAND: Vr = 10;
 const TORQUE_CMD: Vr = 14;
 const SATURATED: Vr = 17;
@@ -27,6 +28,13 @@ const INTEGRATOR_LIMIT: Vr = 44;
 const MAX_TORQUE: Vr = 47;
 const HOVER_THROTTLE: Vr = 50;
 const PROPULSION: Vr = 60;
+const AIRSPEED_BLEND: Vr = 100;
+const AIRSPEED_MIN: Vr = 101;
+const SCHEDULE_AIRSPEED: Vr = 102;
+const AERO_DAMPING: Vr = 107;
+const PITCH_STIFFNESS: Vr = 122;
+const ALPHA_WASHOUT: Vr = 127;
+const N: usize = SCHEDULE_POINTS;
 
 const XYZ: &[&str] = &["x", "y", "z"];
 
@@ -39,7 +47,8 @@ pub struct RateLoop {
 impl Unit for RateLoop {
     fn model_info() -> ModelInfo {
         let p = RateParams::honghu();
-        let inputs: Vec<Vr> = (ANGULAR_VELOCITY_CMD..ANGULAR_VELOCITY + 3).collect();
+        let inputs: Vec<Vr> = (ANGULAR_VELOCITY_CMD..=AIRSPEED).collect();
+        let a = p.airspeed;
         let info = ModelInfo::new(
             "rate_controller",
             "Low-level rate controller (Lu et al. 2023, sec. 8.1): PID per body axis at 400 Hz, thr = k_T a_T, X mixing into four motor commands",
@@ -47,6 +56,7 @@ impl Unit for RateLoop {
         .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Commanded body rates (from the MPC)"))
         .var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").input().start(9.81).range(&limits::ACCELERATION).describe("Commanded thrust acceleration a_T (from the MPC)"))
         .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Measured body rates (gyro)"))
+        .var(real("airspeed", AIRSPEED, "m/s").input().range(&AirspeedSchedule::AIRSPEED).describe("Measured airspeed (from aero.airspeed); schedules the compensation of the airframe's rate-induced moments. 0 (unconnected) = hover"))
         .var(real("motor_command", MOTOR_COMMAND, "1").discrete_output().vector(4).depends_on(inputs.clone()).describe("Throttle of each motor, 0..1"))
         .var(real("torque_cmd", TORQUE_CMD, "1").discrete_output().vector(3).components(XYZ).depends_on(inputs.clone()).describe("Normalized torque of the PID loops, -1..1"))
         .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs).describe("The mixer had to scale torque or move the thrust to keep the motors in 0..1"))
@@ -58,7 +68,13 @@ impl Unit for RateLoop {
         .var(real("d_filter", D_FILTER, "s").parameter().start(p.d_filter).range(&RateParams::D_FILTER).describe("Time constant of the derivative filter (0 = unfiltered)"))
         .var(real("integrator_limit", INTEGRATOR_LIMIT, "1").parameter().starts(&p.integrator_limit).range(&RateParams::INTEGRATOR_LIMIT).components(XYZ).describe("Bound on each integrator, normalized torque"))
         .var(real("max_torque", MAX_TORQUE, "N.m").parameter().starts(&p.max_torque).range(&RateParams::MAX_TORQUE).components(XYZ).describe("Torque per unit normalized torque (the authority at hover thrust)"))
-        .var(real("hover_throttle", HOVER_THROTTLE, "1").parameter().start(p.hover_throttle).range(&RateParams::HOVER_THROTTLE).describe("Throttle at hover thr_h (Hong Hu: 0.43); k_T = thr_h / 9.81"));
+        .var(real("hover_throttle", HOVER_THROTTLE, "1").parameter().start(p.hover_throttle).range(&RateParams::HOVER_THROTTLE).describe("Throttle at hover thr_h (Hong Hu: 0.43); k_T = thr_h / 9.81"))
+        .var(real("airspeed_blend", AIRSPEED_BLEND, "1").parameter().start(a.blend).range(&AirspeedSchedule::BLEND).describe("Weight 0..1 of the airspeed compensation (0 = the hover loop at every airspeed)"))
+        .var(real("airspeed_min", AIRSPEED_MIN, "m/s").parameter().start(a.airspeed_min).range(&AirspeedSchedule::AIRSPEED).describe("Hover band: at and below this airspeed the loop is exactly the hover loop"))
+        .var(real("schedule_airspeed", SCHEDULE_AIRSPEED, "m/s").parameter().starts(&a.breakpoints).range(&AirspeedSchedule::AIRSPEED).describe("Airspeed breakpoints of the schedule, strictly increasing (level trims; linear in between, held beyond)"))
+        .var(real("aero_damping", AERO_DAMPING, "N.m.s/rad").parameter().matrix(N, 3).starts(a.damping.as_flattened()).range(&AirspeedSchedule::DERIVATIVE).describe("Airframe rate damping per axis at each breakpoint, -dM/domega (0.5 rho V S (b2/2 |Clp|, c2/2 |Cmq|, b2/2 |Cnr|)); added back by the loop"))
+        .var(real("pitch_stiffness", PITCH_STIFFNESS, "N.m/rad").parameter().vector(N).starts(&a.pitch_stiffness).range(&AirspeedSchedule::DERIVATIVE).describe("Pitch stiffness -dM_y/dalpha at each breakpoint (wing-borne trims; 0 where the trim is thrust-borne)"))
+        .var(real("alpha_washout", ALPHA_WASHOUT, "1/s").parameter().vector(N).starts(&a.alpha_washout).range(&AirspeedSchedule::DERIVATIVE).describe("Rate Z_alpha = (dL/dalpha + T cos alpha)/(m V) at which the angle of attack returns after a pitch rotation, at each breakpoint"));
         unit_params::propulsion::declare(info, PROPULSION)
     }
 
@@ -75,6 +91,14 @@ impl Unit for RateLoop {
             max_torque: v.array(MAX_TORQUE),
             hover_throttle: v.real(HOVER_THROTTLE),
             propulsion: unit_params::propulsion::read(v, PROPULSION)?,
+            airspeed: AirspeedSchedule {
+                blend: v.real(AIRSPEED_BLEND),
+                airspeed_min: v.real(AIRSPEED_MIN),
+                breakpoints: v.array(SCHEDULE_AIRSPEED),
+                damping: std::array::from_fn(|k| v.array(AERO_DAMPING + 3 * k as Vr)),
+                pitch_stiffness: v.array(PITCH_STIFFNESS),
+                alpha_washout: v.array(ALPHA_WASHOUT),
+            },
         };
         let controller = RateController::new(params).map_err(|e| Error::new(e.to_string()))?;
         Ok(RateLoop {
@@ -88,10 +112,11 @@ impl Unit for RateLoop {
 
 impl RateLoop {
     fn sample(&mut self, _t: f64, v: &mut Values, _log: &Log) {
-        let out = self.controller.update(
+        let out = self.controller.update_at_airspeed(
             &Vector3::from(v.array::<3>(ANGULAR_VELOCITY_CMD)),
             v.real(THRUST_ACCEL_CMD),
             &Vector3::from(v.array::<3>(ANGULAR_VELOCITY)),
+            v.real(AIRSPEED),
         );
         v.set_array(MOTOR_COMMAND, &out.motor_command);
         v.set_array(TORQUE_CMD, out.torque_cmd.as_slice());
