@@ -128,6 +128,13 @@ pub const SCHEDULE_POINTS: usize = 5;
 /// sideslip of a rate about `z_b` depends on whether the lift turns the flight path (in a
 /// coordinated turn it does and β stays 0), which the measured rate alone cannot tell. Its
 /// restoring moment is left to the integrators, as in hover.
+///
+/// # Off by default
+/// [`RateParams::honghu`] tabulates the Hong Hu derivatives with `blend = 0`. The α̂ model
+/// holds for perturbations about a trim; in the closed MPC flights the reference itself pitches
+/// for seconds (the transition) and α̂ integrates that rate although the trim α barely moves,
+/// and with the compensation on the 20 m/s level flight diverged in pitch (measured through
+/// the FMUs); with the damping alone (`pitch_stiffness` = 0) the flights were unchanged.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AirspeedSchedule {
     /// Weight of the compensation, 0..1 (0: the hover loop at every airspeed).
@@ -214,7 +221,7 @@ impl AirspeedSchedule {
             pitch_stiffness: 0.0,
             alpha_washout: 0.0,
         };
-        if !(airspeed > self.airspeed_min) || self.blend == 0.0 {
+        if airspeed.is_nan() || airspeed <= self.airspeed_min || self.blend == 0.0 {
             return zero;
         }
         let b = &self.breakpoints;
@@ -247,7 +254,13 @@ impl RateParams {
         let prop = PropulsionParams::honghu();
         let authority = propulsion::torque_authority(&prop, honghu::MASS * honghu::GRAVITY);
         let j = honghu::inertia().diagonal();
-        let schedule = AirspeedSchedule::from_aero(&TailsitterAero::honghu(), honghu::MASS);
+        // Tabulated but off by default (blend 0): in the closed MPC flights the α̂ estimate
+        // integrates the reference's own steady pitch rates (transition, turns), which do not
+        // change α, and the 20 m/s level flight diverges with it on.
+        let schedule = AirspeedSchedule {
+            blend: 0.0,
+            ..AirspeedSchedule::from_aero(&TailsitterAero::honghu(), honghu::MASS)
+        };
         Self {
             airspeed: schedule,
             ..Self::design(

@@ -130,6 +130,18 @@ fn step(params: RateParams, airspeed: f64, axis: usize, amplitude: f64) -> Step 
     }
 }
 
+/// The Hong Hu loop with the airspeed compensation on (`blend = 1`; the default is off).
+fn honghu_scheduled() -> RateParams {
+    let p = RateParams::honghu();
+    RateParams {
+        airspeed: AirspeedSchedule {
+            blend: 1.0,
+            ..p.airspeed
+        },
+        ..p
+    }
+}
+
 /// Same figures with the airspeed compensation off (`blend = 0`): the hover loop everywhere.
 fn off(p: RateParams) -> RateParams {
     RateParams {
@@ -146,7 +158,7 @@ const AMPLITUDE: f64 = 0.1;
 #[test]
 fn hover_is_unchanged() {
     // At and below the hover band the scheduled loop is the hover loop, bit for bit.
-    let p = RateParams::honghu();
+    let p = honghu_scheduled();
     for axis in 0..3 {
         let on = step(p, 0.0, axis, AMPLITUDE);
         let without = step(off(p), 0.0, axis, AMPLITUDE);
@@ -160,7 +172,7 @@ fn hover_is_unchanged() {
 
 #[test]
 fn pitch_step_keeps_the_hover_damping_in_wing_borne_flight() {
-    let p = RateParams::honghu();
+    let p = honghu_scheduled();
     let hover = step(p, 0.0, 1, AMPLITUDE);
     assert!(hover.overshoot > 0.02, "{hover:?}");
     for v in [18.0, 20.0] {
@@ -184,7 +196,7 @@ fn pitch_step_keeps_the_hover_damping_in_wing_borne_flight() {
 fn roll_step_is_faster_with_the_schedule() {
     // Roll about x_b: the airframe's damping (C_lp) is added back; what is left is the
     // dihedral stiffness through the sideslip of a roll at α (not compensated).
-    let p = RateParams::honghu();
+    let p = honghu_scheduled();
     for v in [12.0, 20.0] {
         let s = step(p, v, 0, AMPLITUDE);
         let unscheduled = step(off(p), v, 0, AMPLITUDE);
@@ -199,7 +211,7 @@ fn roll_step_is_faster_with_the_schedule() {
 
 #[test]
 fn schedule_follows_the_trims() {
-    let s = RateParams::honghu().airspeed;
+    let s = honghu_scheduled().airspeed;
     // Roll damping ½ρVS b²/2 |C_lp| at 18 m/s: 1.528 · 0.405 · 0.702 = 0.434 N·m·s.
     assert!((s.at(18.0).damping[0] - 0.4347).abs() < 1e-3);
     // Wing-borne at 18 m/s (α = 12.96°): pitch spring and α washout; thrust-borne at 12 m/s
@@ -215,8 +227,16 @@ fn schedule_follows_the_trims() {
 }
 
 #[test]
+fn default_is_off() {
+    assert_eq!(RateParams::honghu().airspeed.blend, 0.0);
+    assert_eq!(RateParams::honghu_ideal().airspeed.blend, 0.0);
+    let d = RateParams::honghu().airspeed.at(20.0);
+    assert_eq!((d.damping, d.pitch_stiffness), ([0.0; 3], 0.0));
+}
+
+#[test]
 fn bad_schedules_are_refused_by_name() {
-    let mut p = RateParams::honghu();
+    let mut p = honghu_scheduled();
     p.airspeed.breakpoints[2] = p.airspeed.breakpoints[1];
     let e = RateController::new(p).unwrap_err().to_string();
     assert!(e.contains("schedule_airspeed"), "{e}");

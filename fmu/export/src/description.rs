@@ -554,6 +554,15 @@ fn unit_base(u: &str) -> Option<(XBaseUnit, &'static [(&'static str, f64)])> {
             },
             &[],
         ),
+        "N.m.s" => (
+            XBaseUnit {
+                kg: Some(1),
+                m: Some(2),
+                s: Some(-1),
+                ..b
+            },
+            &[],
+        ),
         "N.m.s2" => (
             XBaseUnit {
                 kg: Some(1),
