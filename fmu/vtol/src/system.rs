@@ -4,13 +4,13 @@
 //! arrays of value references and signal indices, so the loop in [`crate::master`] only copies
 //! numbers and calls the FMUs.
 //!
-//! FMU sources resolve as follows. In a `.ssp` the archive is unpacked and `source` is relative to
-//! its root. For an unpacked `.ssd`, a `resources/<file>` source is looked up, in order, in
-//! `$VTOL_FMU_DIR/<file>`, next to the `.ssd` (`<dir>/resources/<file>`),
-//! `$CARGO_TARGET_DIR/fmu/<file>`, and `target/fmu/<file>` in the `.ssd`'s directory and each
-//! ancestor — the workspace's `cargo xtask fmus` output (ARCHITECTURE.md §8). Other relative
-//! sources resolve against the `.ssd`'s directory; absolute paths and `file:` URIs are used as
-//! given.
+//! FMU sources resolve as follows. In a `.ssp`, `source` names a member of the archive,
+//! relative to its root, read in place (no unpacked copy). For an unpacked `.ssd`, a
+//! `resources/<file>` source is looked up, in order, in `$VTOL_FMU_DIR/<file>`, next to the
+//! `.ssd` (`<dir>/resources/<file>`), `$CARGO_TARGET_DIR/fmu/<file>`, and `target/fmu/<file>`
+//! in the `.ssd`'s directory and each ancestor — the workspace's `cargo xtask fmus` output
+//! (ARCHITECTURE.md §8). Other relative sources resolve against the `.ssd`'s directory;
+//! absolute paths and `file:` URIs are used as given.
 
 use std::path::{Path, PathBuf};
 
