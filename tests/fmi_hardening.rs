@@ -237,6 +237,11 @@ fn bad_step(
     // FMI 2.0 §4.2.2: communicationStepSize must be > 0.
     let legal = h > 0.0 && h.is_finite();
     let tiny = legal && t + h == t;
+    let past_2_53 = fmu
+        .sample_period()
+        .is_some_and(|p| (t + h) / p > 9_007_199_254_740_992.0)
+        && status == ERROR
+        && errors.iter().any(|m| m.contains("2^53"));
     let mut fails = Vec::new();
     let mut fail = |why: &str| fails.push(format!("{context}: {why}: {errors:?}"));
     if !legal {
@@ -249,12 +254,18 @@ fn bad_step(
                 "must be refused with a message naming the bound of {MAX_STEPS_PER_CALL} steps"
             )),
             // At t = 1e308 the outputs may overflow: a named non-finite output is the answer.
-            Bound::Jump if status != OK && !(h > 1e300 && non_finite) => fail(
+            // A jump past sample index 2^53 is refused as documented: there consecutive sample
+            // instants are no longer distinct.
+            Bound::Jump if status != OK && !(h > 1e300 && non_finite) && !past_2_53 => fail(
                 "this unit takes no internal steps or jumps over samples: any finite step works",
             ),
-            Bound::Either if status == ERROR && !non_finite && !names_the_bound(&run.inst) => fail(
-                &format!("refused without naming the bound of {MAX_STEPS_PER_CALL} steps"),
-            ),
+            Bound::Either
+                if status == ERROR && !non_finite && !names_the_bound(&run.inst) && !past_2_53 =>
+            {
+                fail(&format!(
+                    "refused without naming the bound of {MAX_STEPS_PER_CALL} steps"
+                ))
+            }
             _ => {}
         }
     }

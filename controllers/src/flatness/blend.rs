@@ -110,8 +110,8 @@ impl Flatness {
     /// north: upright; `[−1,0,0]`: inverted; a departure perpendicular to `body_z` is flown
     /// upright). The trajectory is scanned at 1 ms from its start with the wind `wind`
     /// assumed constant. Returns `body_z` unchanged when the flight does not start below
-    /// `v_min`, never reaches it, or leaves along the thrust axis (a vertical climb, where
-    /// (17) is not used).
+    /// `v_min`, never reaches it, leaves along the thrust axis (a vertical climb, where (17)
+    /// is not used) or falls freely there (no thrust axis).
     pub fn departure_body_z(
         &self,
         trajectory: &Trajectory,
@@ -133,7 +133,11 @@ impl Flatness {
         };
         let flat = trajectory.evaluate(t);
         let va = flat.velocity - wind;
-        let s = (flat.acceleration - self.params.gravity).normalize();
+        // In free fall (v̇ = g) there is no thrust axis to take the yaw about: keep `body_z`
+        // and let the transform report singularity (34a) itself.
+        let Some(s) = (flat.acceleration - self.params.gravity).try_normalize(1e-9) else {
+            return *body_z;
+        };
         let across = va - s * s.dot(&va);
         match across.try_normalize(1e-3 * va.norm()) {
             Some(u) if u.dot(body_z) < 0.0 => -u,

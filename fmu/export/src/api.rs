@@ -361,7 +361,7 @@ pub unsafe fn set_integer<U: Exported>(
     value: *const Integer,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2SetInteger", allowed::SET, |inst| {
+        with::<U>(c, "fmi2SetInteger", allowed::SET_DISCRETE, |inst| {
             inst.set_integers(slice(vr, n)?, slice(value, n)?).map(ok)
         })
     }
@@ -376,7 +376,7 @@ pub unsafe fn set_boolean<U: Exported>(
     value: *const Boolean,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2SetBoolean", allowed::SET, |inst| {
+        with::<U>(c, "fmi2SetBoolean", allowed::SET_DISCRETE, |inst| {
             let b: Vec<bool> = slice(value, n)?.iter().map(|&v| v != FALSE).collect();
             inst.set_booleans(slice(vr, n)?, &b).map(ok)
         })
@@ -392,7 +392,7 @@ pub unsafe fn set_string<U: Exported>(
     value: *const FmiString,
 ) -> Status {
     unsafe {
-        with::<U>(c, "fmi2SetString", allowed::SET, |inst| {
+        with::<U>(c, "fmi2SetString", allowed::SET_DISCRETE, |inst| {
             let strings = slice(value, n)?
                 .iter()
                 .map(|&p| string_arg(p).ok_or_else(|| Error::new("null string value")))

@@ -111,6 +111,9 @@ pub mod allowed {
     pub const GET: u32 =
         INIT | EVENT | CONT | STEP | StepFailed as u32 | Terminated as u32 | Error as u32;
     pub const SET: u32 = INSTANTIATED | INIT | EVENT | CONT | STEP;
+    /// `fmi2SetInteger`/`Boolean`/`String`: not in continuous-time mode, where only continuous
+    /// Real inputs may change (the FMI 2.0 Model Exchange state machine), whatever the number of values.
+    pub const SET_DISCRETE: u32 = INSTANTIATED | INIT | EVENT | STEP;
     pub const STATE: u32 = INSTANTIATED
         | INIT
         | EVENT
@@ -681,6 +684,14 @@ impl<U: Unit> Instance<U> {
         };
         let clock = *clock;
         let last = clock.last_sample_before(t_end);
+        let jumps = memoryless && !has_states;
+        let samples = last - clock.samples() as f64;
+        let what = || format!("samples every {} s", clock.period());
+        // A unit that takes every sample is refused by the work bound first, which says what
+        // to do (take smaller steps); only a jump can reach the end of the sample indices.
+        if !jumps {
+            bound(h, samples, what)?;
+        }
         if last.is_nan() || last > MAX_SAMPLE_INDEX {
             return Err(Error::new(format!(
                 "communicationStepSize = {} s reaches sample {} of period {} s; sample indices \
@@ -691,12 +702,9 @@ impl<U: Unit> Instance<U> {
                 clock.period()
             )));
         }
-        if memoryless && !has_states {
+        if jumps {
             return Ok(StepPlan::JumpTo(last as u64));
         }
-        let samples = last - clock.samples() as f64;
-        let what = || format!("samples every {} s", clock.period());
-        bound(h, samples, what)?;
         if has_states {
             let n = samples + segment_substeps(&clock, last, t, t_end, max_step);
             bound(h, n, || {

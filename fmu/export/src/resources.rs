@@ -23,8 +23,8 @@ pub fn parse_resource_location(uri: &str) -> Result<PathBuf, String> {
 
 /// Resolve a file named by a String parameter (ARCHITECTURE.md §4.5).
 ///
-/// A bare (relative) name is looked up in `resources/` and must stay inside it, both as
-/// written (`..`) and after symlinks; an absolute path or a `file:` URI is the user's explicit
+/// A bare (relative) name is looked up in `resources/` and must stay inside it, both with
+/// `..` folded by name and after symlinks; an absolute path or a `file:` URI is the user's explicit
 /// choice and is used as given. The file must exist. Messages clip the value ([`clip`]).
 pub fn resolve_file(
     resources: Option<&Path>,
@@ -57,8 +57,8 @@ pub fn resolve_file(
     Ok(path)
 }
 
-/// A bare name inside `dir`: refused if it leaves `dir` as written, missing if it is not a file,
-/// and refused again if a symlink on the way leads out. Returns the resolved path.
+/// A bare name inside `dir`: refused if it leaves `dir` once `..` is folded, missing if it is
+/// not a file, and refused again if a symlink on the way leads out. Returns the resolved path.
 fn inside_resources(dir: &Path, parameter: &str, value: &str) -> Result<PathBuf, Error> {
     let outside = || {
         Error::new(format!(
@@ -68,10 +68,10 @@ fn inside_resources(dir: &Path, parameter: &str, value: &str) -> Result<PathBuf,
             clip(value)
         ))
     };
-    if !stays_inside(Path::new(value)) {
+    let path = dir.join(value);
+    if !lexically_inside(dir, &path) {
         return Err(outside());
     }
-    let path = dir.join(value);
     if !path.is_file() {
         return Err(missing(parameter, &path));
     }
@@ -82,6 +82,28 @@ fn inside_resources(dir: &Path, parameter: &str, value: &str) -> Result<PathBuf,
         return Err(outside());
     }
     Ok(real_path)
+}
+
+/// Does `path` lie under `dir` once `.` and `..` are folded by name (before any file is
+/// touched)? `../resources/x` from `resources/` does; `../modelDescription.xml` does not.
+fn lexically_inside(dir: &Path, path: &Path) -> bool {
+    let (dir, path) = (fold_dots(dir), fold_dots(path));
+    path.len() > dir.len() && path.starts_with(&dir)
+}
+
+/// The components of `p` with `.` dropped and each `..` cancelling the name before it.
+fn fold_dots(p: &Path) -> Vec<Component<'_>> {
+    let mut out: Vec<Component<'_>> = Vec::new();
+    for c in p.components() {
+        match c {
+            Component::CurDir => {}
+            Component::ParentDir if matches!(out.last(), Some(Component::Normal(_))) => {
+                out.pop();
+            }
+            c => out.push(c),
+        }
+    }
+    out
 }
 
 /// Does the relative path `p` stay below its starting folder, `..` counted as written?

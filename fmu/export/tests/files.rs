@@ -37,6 +37,9 @@ fn a_bare_name_that_walks_out_of_resources_with_dot_dot_is_refused() {
 
     let ok = resolve_file(Some(&resources), "table", "tables/../tables/a.csv").unwrap();
     assert_eq!(ok, resources.join("tables/a.csv").canonicalize().unwrap());
+    // Out and back in by name is inside once `..` is folded.
+    let back = resolve_file(Some(&resources), "table", "../resources/tables/a.csv").unwrap();
+    assert_eq!(back, ok);
     for bad in [
         "../secret.txt",
         "tables/../../secret.txt",
@@ -53,7 +56,7 @@ fn a_bare_name_that_walks_out_of_resources_with_dot_dot_is_refused() {
         );
         assert!(!e.contains("root:x"), "never the file's content");
     }
-    // Refused as written, whether the file exists or not.
+    // Refused by name, whether the file exists or not.
     let e = resolve_file(Some(&resources), "table", "../nothing/here.csv").unwrap_err();
     assert!(e.0.contains("resolves outside"), "{e}");
     assert!(stays_inside(Path::new("a/b/../c")));
