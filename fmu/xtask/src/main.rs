@@ -106,10 +106,10 @@ fn setup() -> Result<(), String> {
     let dir = root.join(".venv/libclang");
     let link = dir.join("libclang.so");
     // Cargo passes the config's value on to this process: the user's own is any other path.
-    if let Some(user) = std::env::var_os("LIBCLANG_PATH") {
-        if !Path::new(&user).ends_with(".venv/libclang") {
-            return Ok(());
-        }
+    if let Some(user) = std::env::var_os("LIBCLANG_PATH")
+        && !Path::new(&user).ends_with(".venv/libclang")
+    {
+        return Ok(());
     }
     if link.is_file() {
         return Ok(());
