@@ -46,7 +46,16 @@ pub const CLIP_CHARS: usize = 200;
 /// `… (N characters)` with the full length, so that a 1 MB string parameter or path costs a
 /// short line in the log. Every value the layer echoes goes through here.
 pub fn clip(value: &str) -> Cow<'_, str> {
-    match value.char_indices().nth(CLIP_CHARS) {
+    clip_to(value, CLIP_CHARS)
+}
+
+/// The characters a whole log message keeps: a unit's own error text may quote a parameter
+/// whole (an inertia matrix printed in full), so the logger cuts every message here too.
+pub const MESSAGE_CHARS: usize = 500;
+
+/// `value` cut after `chars` characters, then `… (N characters)` with the full length.
+pub fn clip_to(value: &str, chars: usize) -> Cow<'_, str> {
+    match value.char_indices().nth(chars) {
         None => Cow::Borrowed(value),
         Some((cut, _)) => Cow::Owned(format!(
             "{}… ({} characters)",

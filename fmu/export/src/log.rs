@@ -113,6 +113,7 @@ impl Log {
         let Some(cb) = self.callbacks else { return };
         let Some(logger) = cb.logger else { return };
         // The message is a printf format string for the importer: escape '%'.
+        let message = crate::clip_to(message, crate::MESSAGE_CHARS);
         let text = CString::new(message.replace('\0', "").replace('%', "%%")).unwrap_or_default();
         let category = CString::new(category).unwrap_or_default();
         unsafe {
