@@ -83,9 +83,10 @@ SYSTEMS = {
         # Closed loop: the same zero first step, absorbed by the MPC; the bound asks the loop
         # to have removed 90 % of the open-loop drift (g*h*T/10, g*h/10). Measured |dp| 1.8e-5
         # m, |dv| 1.6e-4 m/s. Attitude, rates, rotor speeds and the thrust-acceleration command
-        # settle too: measured 1.2e-6, 3.1e-6 rad/s, 2.5e-3 rad/s, 1.4e-4 m/s2; 10x.
+        # settle too: measured 1.2e-6, 3.1e-6 rad/s, 4.6e-2 rad/s (the DC motors' ~64 ms speed
+        # time constant keeps the first step's difference longest), 1.4e-4 m/s2; 10x.
         fmpy=dict(position=G * STEP * 3.0 / 10, velocity=G * STEP / 10, attitude=1.2e-5,
-                  angular_velocity=3.1e-5, rotor_speed=2.5e-2, command=1.4e-3),
+                  angular_velocity=3.1e-5, rotor_speed=4.6e-1, command=1.4e-3),
     ),
     "annular_wing": dict(
         stop=3.0,  # the sec. 5 line: 5 m flown, 5 m/s, tilted 50 deg at 3 s
