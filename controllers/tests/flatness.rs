@@ -5,6 +5,9 @@
 //! Trajectories are closed-form (polynomials and circles), so these tests do not depend on the
 //! trajectory module beyond its `FlatOutput` type. Run with `--nocapture` to see the numbers.
 
+mod so3;
+
+use so3::log_rel;
 use std::f64::consts::PI;
 
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
@@ -508,23 +511,6 @@ fn switch(
         .position(|w| w[0].branch == from && w[1].branch != from)
         .expect("the branch switches");
     (k, refs)
-}
-
-/// `Log(R_aᵀ R_b)` (angles < π/2), accurate at small angles (nalgebra's acos-based angle
-/// loses half the digits there).
-fn log_rel(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Vector3<f64> {
-    let m = a.transpose() * b;
-    let w = 0.5
-        * Vector3::new(
-            m[(2, 1)] - m[(1, 2)],
-            m[(0, 2)] - m[(2, 0)],
-            m[(1, 0)] - m[(0, 1)],
-        );
-    let s = w.norm();
-    if s == 0.0 {
-        return w;
-    }
-    w * (s.atan2(0.5 * (m.trace() - 1.0)) / s)
 }
 
 /// Angle of `R_aᵀ R_b`, rad.

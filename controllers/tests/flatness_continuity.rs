@@ -4,9 +4,12 @@
 //! ω̇ says, and eq. (1b) holds with the plant's aerodynamic force. Run with `--nocapture` for
 //! the figures.
 
+mod so3;
+
+use so3::log_rel;
 use std::path::PathBuf;
 
-use nalgebra::{Matrix3, Vector3};
+use nalgebra::Vector3;
 use vtol_controllers::flatness::{Branch, Flatness, FlatnessParams, Memory, Reference};
 use vtol_controllers::trajectory::Trajectory;
 use vtol_models::tailsitter_aero::TailsitterAero;
@@ -33,22 +36,6 @@ fn shipped() -> Vec<(String, Trajectory)> {
 
 fn trajectory(name: &str) -> Trajectory {
     shipped().into_iter().find(|(n, _)| n == name).unwrap().1
-}
-
-/// `Log(R_aᵀ R_b)`, accurate at small angles.
-fn log_rel(a: &Matrix3<f64>, b: &Matrix3<f64>) -> Vector3<f64> {
-    let m = a.transpose() * b;
-    let w = 0.5
-        * Vector3::new(
-            m[(2, 1)] - m[(1, 2)],
-            m[(0, 2)] - m[(2, 0)],
-            m[(1, 0)] - m[(0, 1)],
-        );
-    let s = w.norm();
-    if s == 0.0 {
-        return w;
-    }
-    w * (s.atan2(0.5 * (m.trace() - 1.0)) / s)
 }
 
 /// References at 1 ms over the whole trajectory, memory carried from `memory`.
