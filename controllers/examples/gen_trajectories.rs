@@ -3,10 +3,17 @@
 //! kinematics and the range of the Hong Hu flatness transform's `a_T` and `‖ω‖` along them
 //! (no wind, 1 ms steps). `cargo run -p vtol-controllers --example gen_trajectories`.
 //!
-//! A test (`controllers/tests/trajectory.rs`) checks that the committed files equal this output.
+//! It also solves every plan of `examples/plans/` (trajectory optimization, `vtol plan`) into
+//! the file of the same name.
+//!
+//! Tests (`controllers/tests/trajectory.rs`, `controllers/tests/trajopt_plans.rs`) check that
+//! the committed files equal this output.
 
 use std::path::PathBuf;
+use vtol_controllers::flatness::Flatness;
 use vtol_controllers::trajectory::catalog::{catalog, flatness_summary, summarize};
+use vtol_controllers::trajopt::lbfgs::LbfgsOptions;
+use vtol_controllers::trajopt::plan::Plan;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = std::env::args_os().nth(1).map_or_else(
@@ -56,6 +63,41 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
             s.max_jerk
         );
     }
+    write_planned(&dir)?;
     println!("written to {}", dir.display());
+    Ok(())
+}
+
+/// Solves every plan of `examples/plans/` (problem (48) per segment) into `<plan>.json`.
+fn write_planned(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
+    let plans = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
+    let mut paths: Vec<PathBuf> = std::fs::read_dir(&plans)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<Result<_, _>>()?;
+    paths.retain(|p| p.extension().is_some_and(|x| x == "toml"));
+    paths.sort();
+    let flatness = Flatness::honghu();
+    for path in paths {
+        let plan = Plan::from_toml(&std::fs::read_to_string(&path)?)?;
+        let solution = plan.solve(&flatness, &LbfgsOptions::default())?;
+        let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("plan");
+        std::fs::write(
+            dir.join(format!("{stem}.json")),
+            solution.trajectory.to_json(),
+        )?;
+        let worst = solution
+            .segments
+            .iter()
+            .map(|(_, e)| e.worst_violation)
+            .fold(0.0, f64::max);
+        println!(
+            "{:<24} {:>6} {:>6.2}  planned, {} segments, worst bound violation {:.2} %",
+            format!("{stem}.json"),
+            solution.trajectory.pieces.len(),
+            solution.trajectory.duration(),
+            solution.segments.len(),
+            100.0 * worst
+        );
+    }
     Ok(())
 }

@@ -9,3 +9,4 @@ pub mod flatness;
 pub mod mpc;
 pub mod rate;
 pub mod trajectory;
+pub mod trajopt;

@@ -167,8 +167,9 @@ pub mod aero {
 pub mod trajectory {
     use super::*;
 
-    /// examples/trajectories/, shipped in every unit that plays a trajectory.
-    pub const SHIPPED: [(&str, &str); 18] = [
+    /// examples/trajectories/, shipped in every unit that plays a trajectory (the hand-built
+    /// catalog, then the optimized plans of examples/plans/).
+    pub const SHIPPED: [(&str, &str); 27] = [
         (
             "transition_18ms.json",
             include_str!("../../../examples/trajectories/transition_18ms.json"),
@@ -241,11 +242,47 @@ pub mod trajectory {
             "window_double.json",
             include_str!("../../../examples/trajectories/window_double.json"),
         ),
+        (
+            "window_0deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_0deg_8ms.json"),
+        ),
+        (
+            "window_20deg_10ms.json",
+            include_str!("../../../examples/trajectories/window_20deg_10ms.json"),
+        ),
+        (
+            "window_20deg_3ms.json",
+            include_str!("../../../examples/trajectories/window_20deg_3ms.json"),
+        ),
+        (
+            "window_20deg_5ms.json",
+            include_str!("../../../examples/trajectories/window_20deg_5ms.json"),
+        ),
+        (
+            "window_20deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_20deg_8ms.json"),
+        ),
+        (
+            "window_40deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_40deg_8ms.json"),
+        ),
+        (
+            "window_double_0deg_20deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_double_0deg_20deg_8ms.json"),
+        ),
+        (
+            "window_double_20deg_m20deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_double_20deg_m20deg_8ms.json"),
+        ),
+        (
+            "window_double_40deg_20deg_8ms.json",
+            include_str!("../../../examples/trajectories/window_double_40deg_20deg_8ms.json"),
+        ),
     ];
 
     pub fn declare(info: ModelInfo, vr: Vr) -> ModelInfo {
         let mut info = info.var(string("trajectory_file", vr, SHIPPED[0].0).describe(
-            "Trajectory JSON (format vtol-fmu/flat-output-trajectory): a file in resources/ (transition_18ms.json, hover.json, vertical_climb.json, vertical_descent.json, banked_turn.json, inverted_transition.json, loop.json), an absolute path or a file:// URI",
+            "Trajectory JSON (format vtol-fmu/flat-output-trajectory): the name of a file in resources/ (every file of examples/trajectories/ is shipped there), an absolute path or a file:// URI",
         ));
         for (name, text) in SHIPPED {
             info = info.resource(name, text.as_bytes());

@@ -33,6 +33,7 @@ pub mod logging;
 pub mod master;
 pub mod me;
 pub mod order;
+pub mod plan;
 pub mod plot;
 pub mod recording;
 pub mod report;

@@ -36,6 +36,18 @@ enum Command {
     Me(MeArgs),
     /// Fly every scenario of a folder; writes DIR/report.json, DIR/report.md and DIR/<name>/.
     Report(ReportArgs),
+    /// Optimize a trajectory plan (.toml, problem (48) of Lu et al. per segment); writes the
+    /// trajectory file and prints per segment time, iterations, cost and bound violations.
+    Plan(PlanArgs),
+}
+
+#[derive(Args)]
+struct PlanArgs {
+    /// Plan .toml.
+    plan: PathBuf,
+    /// Trajectory file to write (.json).
+    #[arg(long)]
+    out: PathBuf,
 }
 
 #[derive(Args)]
@@ -115,6 +127,20 @@ fn main() -> ExitCode {
         Command::Run(a) => cmd_run(a),
         Command::Me(a) => cmd_me(a),
         Command::Report(a) => cmd_report(a),
+        Command::Plan(a) => cmd_plan(a),
+    }
+}
+
+fn cmd_plan(a: PlanArgs) -> ExitCode {
+    match vtol::plan::plan_file(&a.plan, &a.out) {
+        Ok(table) => {
+            println!("{table} -> {}", a.out.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => {
+            eprintln!("error: {e}");
+            ExitCode::FAILURE
+        }
     }
 }
 
