@@ -154,6 +154,30 @@ fn closed_loop_nominal_scenarios_are_no_worse_than_the_paper() {
     }
 }
 
+/// Optimized trajectories (`examples/plans/`) flown nominal: the window rows of Lu Tab. 2 that
+/// meet both the paper's position and attitude RMS, and the Loop within the paper's 1 m
+/// largest error (Lu §8.4). The other rows and the Wingover do not yet (examples/results.md).
+#[test]
+fn optimized_flights_meet_the_paper_where_they_do() {
+    for scenario in [
+        "mpc_window_0deg_8ms_nominal.toml",
+        "mpc_window_20deg_3ms_nominal.toml",
+        "mpc_window_20deg_5ms_nominal.toml",
+        "mpc_window_20deg_8ms_nominal.toml",
+        "aerobatic_loop_nominal.toml",
+    ] {
+        let s = fly(scenario);
+        assert_eq!(
+            s.target_met,
+            Some(true),
+            "{scenario}: RMS {:?} m, max {:?} m, attitude RMS {:?} deg",
+            s.position_rms_m,
+            s.position_max_m,
+            s.attitude_rms_deg
+        );
+    }
+}
+
 /// Lu et al. Fig. 21: compensating the wind (w̄ = w in flatness and MPC) measurably reduces
 /// sideslip and attitude error against w̄ = 0, in the same 3 m/s wind.
 #[test]

@@ -17,7 +17,7 @@
 //!
 //! [weights]                          # optional; these are the defaults
 //! thrust_accel = 1.0                 # W on a_T²
-//! angular_velocity = 1.0             # W on ‖ω‖²
+//! angular_velocity = 30.0            # W on ‖ω‖² (s²: 1 rad/s costs as much as 5.5 m/s² of a_T)
 //! time = 10.0                        # ρ
 //! penalty = 1e4                      # every bound's penalty weight
 //!

@@ -39,7 +39,7 @@ impl Default for Weights {
     fn default() -> Self {
         Self {
             thrust_accel: 1.0,
-            angular_velocity: 1.0,
+            angular_velocity: 30.0,
             time: 10.0,
             penalty: 1e4,
         }
@@ -204,7 +204,14 @@ impl Segment {
                         self.initial_speed
                     };
                     let mean = (0.5 * (speed_a + speed_b)).max(0.25 * self.initial_speed);
-                    (1.3 * (pair[1].0 - pair[0].0).norm() / mean).max(0.5)
+                    // A leg to or from rest gets 30 % more: a guess that arrives too early
+                    // overshoots and reverses through the low-airspeed branches.
+                    let margin = if speed_a == 0.0 || speed_b == 0.0 {
+                        1.3
+                    } else {
+                        1.0
+                    };
+                    (margin * (pair[1].0 - pair[0].0).norm() / mean).max(0.5)
                 }
             })
             .collect();

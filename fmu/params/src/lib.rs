@@ -169,7 +169,7 @@ pub mod trajectory {
 
     /// examples/trajectories/, shipped in every unit that plays a trajectory (the hand-built
     /// catalog, then the optimized plans of examples/plans/).
-    pub const SHIPPED: [(&str, &str); 27] = [
+    pub const SHIPPED: [(&str, &str); 29] = [
         (
             "transition_18ms.json",
             include_str!("../../../examples/trajectories/transition_18ms.json"),
@@ -241,6 +241,14 @@ pub mod trajectory {
         (
             "window_double.json",
             include_str!("../../../examples/trajectories/window_double.json"),
+        ),
+        (
+            "aerobatic_loop.json",
+            include_str!("../../../examples/trajectories/aerobatic_loop.json"),
+        ),
+        (
+            "aerobatic_wingover.json",
+            include_str!("../../../examples/trajectories/aerobatic_wingover.json"),
         ),
         (
             "window_0deg_8ms.json",

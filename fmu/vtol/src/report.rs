@@ -219,6 +219,26 @@ pub fn count_line(summaries: &[Summary]) -> String {
     line
 }
 
+/// The paper's figures of a row: RMS, largest error and attitude RMS where given, then the
+/// source.
+fn paper_cell(r: &Summary) -> String {
+    let mut parts = vec![];
+    if let Some(v) = r.paper_position_rms_m {
+        parts.push(format!("RMS {:.1}", v * 100.0));
+    }
+    if let Some(v) = r.paper_position_max_m {
+        parts.push(format!("max {:.0}", v * 100.0));
+    }
+    if let Some(v) = r.paper_attitude_rms_deg {
+        parts.push(format!("attitude {v:.1}°"));
+    }
+    match (parts.is_empty(), &r.paper_source) {
+        (true, _) => "–".into(),
+        (false, Some(src)) => format!("{} ({src})", parts.join(", ")),
+        (false, None) => parts.join(", "),
+    }
+}
+
 /// The table of `report.md` (also committed as `examples/results.md`, without plot links).
 pub fn markdown(summaries: &[Summary], options: ReportOptions) -> String {
     let plots = if options.plot_links {
@@ -230,12 +250,14 @@ pub fn markdown(summaries: &[Summary], options: ReportOptions) -> String {
     let mut s = format!(
         "# Scenario results\n\n**{}.**\n\nWritten by `vtol report --out DIR` (every scenario \
          in `examples/scenarios/`). Position errors are against the scenario's reference. The \
-         target is the position RMS the scenario file states (`target_position_rms_m`): ✓ when \
-         the run completed within it, ✗ when not. \"paper\" is the real-flight figure it \
-         compares with, where one exists. {plots}\n\n\
+         target is the position RMS the scenario file states (`target_position_rms_m`) and, \
+         where the file gives them, the paper's largest position error and attitude RMS \
+         (`paper_position_max_m`, `paper_attitude_rms_deg`): ✓ when the run completed within \
+         all of them, ✗ when not. \"paper\" is the real-flight figure it compares with, where \
+         one exists. {plots}\n\n\
          | scenario | vehicle | profile | completed | target met | position RMS (cm) | \
          target RMS (cm) | position max (cm) | attitude RMS (°) | sideslip RMS (°) | \
-         paper position RMS (cm) | wall time (s) | real-time factor |\n\
+         paper (cm, °) | wall time (s) | real-time factor |\n\
          |---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         count_line(summaries)
     );
@@ -256,11 +278,7 @@ pub fn markdown(summaries: &[Summary], options: ReportOptions) -> String {
             cell(r.position_max_m, 100.0, 2),
             cell(r.attitude_rms_deg, 1.0, 2),
             cell(r.sideslip_rms_deg, 1.0, 2),
-            match (&r.paper_position_rms_m, &r.paper_source) {
-                (Some(v), Some(src)) => format!("{:.1} ({src})", v * 100.0),
-                (Some(v), None) => format!("{:.1}", v * 100.0),
-                _ => "–".into(),
-            },
+            paper_cell(r),
             r.wall_time_s,
             r.realtime_factor,
         ));

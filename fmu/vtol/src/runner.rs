@@ -249,11 +249,7 @@ pub fn run(request: &RunRequest) -> Result<RunReport> {
             None => e.to_string(),
         });
     }
-    summary.target_met = summary::target_met(
-        summary.completed,
-        summary.position_rms_m,
-        summary.target_position_rms_m,
-    );
+    summary.target_met = summary::summary_target_met(&summary);
     summary.write(&out_dir.join("summary.json"))?;
     let plot_error = if request.no_plot || rec.is_empty() {
         None
@@ -363,12 +359,17 @@ fn base_summary(name: &str, scenario: Option<&Scenario>, system: &Path) -> Summa
         altitude_error_max_m: None,
         target_position_rms_m: scenario.and_then(|s| s.target_position_rms_m),
         // A run that never flew has not met its target.
-        target_met: summary::target_met(
+        target_met: summary::targets_met(
             false,
-            None,
-            scenario.and_then(|s| s.target_position_rms_m),
+            &[
+                (None, scenario.and_then(|s| s.target_position_rms_m)),
+                (None, scenario.and_then(|s| s.paper_position_max_m)),
+                (None, scenario.and_then(|s| s.paper_attitude_rms_deg)),
+            ],
         ),
         paper_position_rms_m: scenario.and_then(|s| s.paper_position_rms_m),
+        paper_position_max_m: scenario.and_then(|s| s.paper_position_max_m),
+        paper_attitude_rms_deg: scenario.and_then(|s| s.paper_attitude_rms_deg),
         paper_source: scenario.and_then(|s| s.paper_source.clone()),
         final_position_m: None,
         start_values: Vec::new(),

@@ -17,6 +17,9 @@
 //!                                 # needs [reference]; summary.json `target_met`
 //! paper_position_rms_m = 0.13     # optional: the paper's figure the report compares with (m)
 //! paper_source = "Lu et al. Fig. 16"   # optional: where that figure is from
+//! paper_position_max_m = 1.0      # optional: the paper's largest position error (m); target_met
+//!                                 # also holds the run to it
+//! paper_attitude_rms_deg = 6.4    # optional: the paper's attitude RMS (deg), likewise
 //!
 //! [start]                         # optional: where the plant starts; every key optional
 //! from = "reference"              # "reference" | "trim" | "defaults"; unset: "trim" with a
@@ -293,6 +296,12 @@ pub struct Scenario {
     pub paper_position_rms_m: Option<f64>,
     #[serde(default)]
     pub paper_source: Option<String>,
+    /// The paper's largest position error (m, Lu §8.4) and attitude RMS (deg, Lu Tab. 2):
+    /// `target_met` also holds the run to them.
+    #[serde(default)]
+    pub paper_position_max_m: Option<f64>,
+    #[serde(default)]
+    pub paper_attitude_rms_deg: Option<f64>,
     /// The position RMS this scenario must fly within to meet its target (`target_met` in
     /// `summary.json`); needs a `[reference]`.
     #[serde(default)]
@@ -415,6 +424,8 @@ impl Scenario {
         for (k, x) in [
             ("target_position_rms_m", self.target_position_rms_m),
             ("paper_position_rms_m", self.paper_position_rms_m),
+            ("paper_position_max_m", self.paper_position_max_m),
+            ("paper_attitude_rms_deg", self.paper_attitude_rms_deg),
         ] {
             if let Some(x) = x
                 && !(x.is_finite() && x > 0.0)

@@ -44,11 +44,16 @@ pub struct Summary {
     pub altitude_error_max_m: Option<f64>,
     /// The position RMS the scenario file states as its target (null without one).
     pub target_position_rms_m: Option<f64>,
-    /// Whether the run reached its stop time with `position_rms_m` within the target: null
-    /// without a target, false when not completed ([`target_met`]).
+    /// Whether the run reached its stop time with `position_rms_m` within the target and,
+    /// where given, `position_max_m` and `attitude_rms_deg` within the paper's figures: null
+    /// without any, false when not completed ([`summary_target_met`]).
     pub target_met: Option<bool>,
     /// The paper's figure this scenario compares with, and its source (ARCHITECTURE.md §7).
     pub paper_position_rms_m: Option<f64>,
+    /// The paper's largest position error (Lu §8.4), a limit `target_met` holds the run to.
+    pub paper_position_max_m: Option<f64>,
+    /// The paper's attitude RMS (Lu Tab. 2 δθ_RMS), a limit `target_met` holds the run to.
+    pub paper_attitude_rms_deg: Option<f64>,
     #[serde(skip_serializing_if = "Option::is_none")]
     pub paper_source: Option<String>,
     /// Final position of the vehicle component (NED, m), when one was found.
@@ -216,7 +221,31 @@ pub fn target_met(
     position_rms_m: Option<f64>,
     target_m: Option<f64>,
 ) -> Option<bool> {
-    target_m.map(|t| completed && position_rms_m.is_some_and(|rms| rms <= t))
+    targets_met(completed, &[(position_rms_m, target_m)])
+}
+
+/// [`target_met`] over several `(measured, limit)` pairs: `None` when no pair has a limit;
+/// otherwise whether the run completed with every limited figure finite and within its limit.
+pub fn targets_met(completed: bool, pairs: &[(Option<f64>, Option<f64>)]) -> Option<bool> {
+    let limited: Vec<_> = pairs
+        .iter()
+        .filter_map(|(m, l)| l.map(|l| (*m, l)))
+        .collect();
+    (!limited.is_empty())
+        .then(|| completed && limited.iter().all(|(m, l)| m.is_some_and(|m| m <= *l)))
+}
+
+/// `target_met` of a summary: its position-RMS target and, where the scenario gives them,
+/// the paper's position maximum and attitude RMS.
+pub fn summary_target_met(s: &Summary) -> Option<bool> {
+    targets_met(
+        s.completed,
+        &[
+            (s.position_rms_m, s.target_position_rms_m),
+            (s.position_max_m, s.paper_position_max_m),
+            (s.attitude_rms_deg, s.paper_attitude_rms_deg),
+        ],
+    )
 }
 
 /// Position and attitude errors against `reference`, from the recorded initial position.

@@ -4,7 +4,7 @@ use std::path::Path;
 
 use vtol::Summary;
 use vtol::report::{Progress, ReportOptions, count_line, markdown, progress_line, verdict};
-use vtol::summary::target_met;
+use vtol::summary::{target_met, targets_met};
 
 fn summary(name: &str, completed: bool, rms: Option<f64>, target: Option<f64>) -> Summary {
     Summary {
@@ -31,6 +31,8 @@ fn summary(name: &str, completed: bool, rms: Option<f64>, target: Option<f64>) -
         target_position_rms_m: target,
         target_met: target_met(completed, rms, target),
         paper_position_rms_m: None,
+        paper_position_max_m: None,
+        paper_attitude_rms_deg: None,
         paper_source: None,
         final_position_m: None,
         start_values: Vec::new(),
@@ -51,6 +53,22 @@ fn a_target_is_met_only_by_a_completed_run_within_it() {
     // No target: no verdict.
     assert_eq!(target_met(true, Some(0.02), None), None);
     assert_eq!(target_met(false, None, None), None);
+    // The paper's maximum and attitude RMS are limits too, each only where given.
+    let pairs = |max: f64, att: f64| {
+        [
+            (Some(0.02), Some(0.03)),
+            (Some(max), Some(1.0)),
+            (Some(att), None),
+        ]
+    };
+    assert_eq!(targets_met(true, &pairs(0.9, 50.0)), Some(true));
+    assert_eq!(targets_met(true, &pairs(1.1, 50.0)), Some(false));
+    assert_eq!(
+        targets_met(true, &[(Some(7.0), Some(6.6)), (None, None)]),
+        Some(false)
+    );
+    assert_eq!(targets_met(true, &[(None, Some(6.6))]), Some(false));
+    assert_eq!(targets_met(true, &[(Some(1.0), None), (None, None)]), None);
 }
 
 #[test]
