@@ -6,9 +6,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 use vtol_controllers::flatness::{Flatness, Memory};
-use vtol_controllers::trajopt::lbfgs::LbfgsOptions;
 use vtol_controllers::trajopt::plan::Plan;
 use vtol_controllers::trajopt::solve_segment;
+use vtol_controllers::trajopt::solver_options;
 
 fn segments(c: &mut Criterion) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
@@ -19,7 +19,7 @@ fn segments(c: &mut Criterion) {
         .collect();
     paths.sort();
     let flatness = Flatness::honghu();
-    let options = LbfgsOptions::default();
+    let options = solver_options();
     let mut group = c.benchmark_group("trajopt/segment");
     group.sample_size(10);
     for path in paths {

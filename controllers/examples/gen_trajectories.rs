@@ -12,8 +12,8 @@
 use std::path::PathBuf;
 use vtol_controllers::flatness::Flatness;
 use vtol_controllers::trajectory::catalog::{catalog, flatness_summary, summarize};
-use vtol_controllers::trajopt::lbfgs::LbfgsOptions;
 use vtol_controllers::trajopt::plan::Plan;
+use vtol_controllers::trajopt::solver_options;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
     let dir = std::env::args_os().nth(1).map_or_else(
@@ -79,7 +79,7 @@ fn write_planned(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>
     let flatness = Flatness::honghu();
     for path in paths {
         let plan = Plan::from_toml(&std::fs::read_to_string(&path)?)?;
-        let solution = plan.solve(&flatness, &LbfgsOptions::default())?;
+        let solution = plan.solve(&flatness, &solver_options())?;
         let stem = path.file_stem().and_then(|s| s.to_str()).unwrap_or("plan");
         std::fs::write(
             dir.join(format!("{stem}.json")),

@@ -5,8 +5,8 @@
 
 use std::path::{Path, PathBuf};
 use vtol_controllers::flatness::Flatness;
-use vtol_controllers::trajopt::lbfgs::LbfgsOptions;
 use vtol_controllers::trajopt::plan::Plan;
+use vtol_controllers::trajopt::solver_options;
 
 /// The feasibility target: every bound within 2 % along the 1 ms check.
 const FEASIBILITY: f64 = 0.02;
@@ -33,7 +33,7 @@ fn every_committed_plan_keeps_its_bounds() {
     let mut failures = vec![];
     for path in plans() {
         let plan = read(&path);
-        let solution = plan.solve(&flatness, &LbfgsOptions::default()).unwrap();
+        let solution = plan.solve(&flatness, &solver_options()).unwrap();
         let stem = path.file_stem().unwrap().to_str().unwrap();
         let file = path
             .parent()
@@ -69,12 +69,8 @@ fn every_committed_plan_keeps_its_bounds() {
 fn the_same_plan_gives_the_same_file_bit_for_bit() {
     let flatness = Flatness::honghu();
     let path = &plans()[0];
-    let a = read(path)
-        .solve(&flatness, &LbfgsOptions::default())
-        .unwrap();
-    let b = read(path)
-        .solve(&flatness, &LbfgsOptions::default())
-        .unwrap();
+    let a = read(path).solve(&flatness, &solver_options()).unwrap();
+    let b = read(path).solve(&flatness, &solver_options()).unwrap();
     assert_eq!(a.trajectory.to_json(), b.trajectory.to_json());
 }
 
@@ -82,7 +78,7 @@ fn error_of(text: &str) -> String {
     match Plan::from_toml(text) {
         Err(e) => e.to_string(),
         Ok(plan) => plan
-            .solve(&Flatness::honghu(), &LbfgsOptions::default())
+            .solve(&Flatness::honghu(), &solver_options())
             .expect_err("a bad plan must be an error")
             .to_string(),
     }
@@ -126,8 +122,5 @@ fn bad_plans_name_the_field() {
     }
     // The good plan itself solves.
     let plan = Plan::from_toml(GOOD).unwrap();
-    assert!(
-        plan.solve(&Flatness::honghu(), &LbfgsOptions::default())
-            .is_ok()
-    );
+    assert!(plan.solve(&Flatness::honghu(), &solver_options()).is_ok());
 }

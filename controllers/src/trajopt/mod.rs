@@ -39,6 +39,17 @@ use crate::trajectory::{Trajectory, TrajectoryError};
 use lbfgs::{LbfgsError, LbfgsOptions, Termination};
 use segment::{Layout, Limits, Objective, Workspace};
 
+/// The L-BFGS options the plans are solved with: [`LbfgsOptions::default`] but stopping when
+/// the cost falls by less than 3e-4 (relative) over 3 iterations. Near the bounds the smoothed
+/// penalties make the last iterations creep: 1e-5 takes three times as long over the committed
+/// plans for no better feasibility (worst violation 0.98 % against 0.89 %).
+pub fn solver_options() -> LbfgsOptions {
+    LbfgsOptions {
+        relative_tolerance: 3e-4,
+        ..LbfgsOptions::default()
+    }
+}
+
 /// Why a segment could not be optimized.
 #[derive(Clone, Debug, PartialEq, thiserror::Error)]
 pub enum TrajoptError {

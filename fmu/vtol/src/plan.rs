@@ -6,8 +6,8 @@ use std::path::Path;
 use std::time::Instant;
 
 use vtol_controllers::flatness::Flatness;
-use vtol_controllers::trajopt::lbfgs::LbfgsOptions;
 use vtol_controllers::trajopt::plan::{Plan, PlanSolution};
+use vtol_controllers::trajopt::solver_options;
 
 /// Reads, solves and writes one plan; returns the per-segment table.
 pub fn plan_file(plan: &Path, out: &Path) -> Result<String, String> {
@@ -15,7 +15,7 @@ pub fn plan_file(plan: &Path, out: &Path) -> Result<String, String> {
     let parsed = Plan::from_toml(&text).map_err(|e| format!("{}: {e}", plan.display()))?;
     let started = Instant::now();
     let solution = parsed
-        .solve(&Flatness::honghu(), &LbfgsOptions::default())
+        .solve(&Flatness::honghu(), &solver_options())
         .map_err(|e| format!("{}: {e}", plan.display()))?;
     let wall = started.elapsed().as_secs_f64();
     if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
