@@ -161,7 +161,9 @@ fn every_closed_loop_scenario_starts_in_the_reference_state() {
         let s = Scenario::load(&path).unwrap();
         let system = System::load(s.system_path()).unwrap();
         let from = s.start_from(&system);
-        let closed_loop = name.starts_with("mpc_") || name.starts_with("feedforward_");
+        let closed_loop = ["mpc_", "aerobatic_", "feedforward_"]
+            .iter()
+            .any(|p| name.starts_with(p));
         if !closed_loop {
             assert_ne!(from, StartFrom::Reference, "{name}");
             continue;
