@@ -6,18 +6,13 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 use vtol_controllers::flatness::{Flatness, Memory};
-use vtol_controllers::trajopt::plan::Plan;
+use vtol_controllers::trajopt::plan::{Plan, plan_files};
 use vtol_controllers::trajopt::solve_segment;
 use vtol_controllers::trajopt::solver_options;
 
 fn segments(c: &mut Criterion) {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
-    let mut paths: Vec<_> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    paths.sort();
+    let paths =
+        plan_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans")).unwrap();
     let flatness = Flatness::honghu();
     let options = solver_options();
     let mut group = c.benchmark_group("trajopt/segment");

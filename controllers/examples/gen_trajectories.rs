@@ -12,7 +12,7 @@
 use std::path::PathBuf;
 use vtol_controllers::flatness::Flatness;
 use vtol_controllers::trajectory::catalog::{catalog, flatness_summary, summarize};
-use vtol_controllers::trajopt::plan::Plan;
+use vtol_controllers::trajopt::plan::{Plan, plan_files};
 use vtol_controllers::trajopt::solver_options;
 
 fn main() -> Result<(), Box<dyn std::error::Error>> {
@@ -71,11 +71,7 @@ fn main() -> Result<(), Box<dyn std::error::Error>> {
 /// Solves every plan of `examples/plans/` (problem (48) per segment) into `<plan>.json`.
 fn write_planned(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>> {
     let plans = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
-    let mut paths: Vec<PathBuf> = std::fs::read_dir(&plans)?
-        .map(|e| e.map(|e| e.path()))
-        .collect::<Result<_, _>>()?;
-    paths.retain(|p| p.extension().is_some_and(|x| x == "toml"));
-    paths.sort();
+    let paths = plan_files(&plans)?;
     let flatness = Flatness::honghu();
     for path in paths {
         let plan = Plan::from_toml(&std::fs::read_to_string(&path)?)?;

@@ -5,20 +5,14 @@
 
 use std::path::{Path, PathBuf};
 use vtol_controllers::flatness::Flatness;
-use vtol_controllers::trajopt::plan::Plan;
+use vtol_controllers::trajopt::plan::{Plan, plan_files};
 use vtol_controllers::trajopt::solver_options;
 
 /// The feasibility target: every bound within 2 % along the 1 ms check.
 const FEASIBILITY: f64 = 0.02;
 
 fn plans() -> Vec<PathBuf> {
-    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
-    let mut v: Vec<PathBuf> = std::fs::read_dir(dir)
-        .unwrap()
-        .map(|e| e.unwrap().path())
-        .filter(|p| p.extension().is_some_and(|x| x == "toml"))
-        .collect();
-    v.sort();
+    let v = plan_files(&Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans")).unwrap();
     assert!(v.len() >= 9, "the window plans of Tab. 2 are committed");
     v
 }

@@ -17,7 +17,7 @@
 //! that the system stays square; inner knots are unchanged.
 
 use super::banded::BandMatrix;
-use crate::trajectory::{Piece, Trajectory, TrajectoryError};
+use crate::trajectory::{Piece, Trajectory, TrajectoryError, falling_factorial};
 use nalgebra::Vector3;
 
 /// Sub- and super-diagonals of MINCO's system for the row order used here (at most 9; see
@@ -64,14 +64,6 @@ pub enum MincoError {
     /// A zero pivot (a duration too small or too large for the factorization).
     #[error("MINCO system is singular at row {0} (a piece duration out of range)")]
     Singular(usize),
-}
-
-/// `j!/(j−k)!`.
-fn falling(j: usize, k: usize) -> f64 {
-    if k > j {
-        return 0.0;
-    }
-    ((j - k + 1)..=j).map(|x| x as f64).product()
 }
 
 /// MINCO for `M` pieces: the ends, the band factors and the coefficients of the last
@@ -197,12 +189,12 @@ impl Minco {
         self.matrix.reset(n);
         for r in 0..self.rows.len() {
             match self.rows[r] {
-                Row::Head(d) => *self.matrix.at(r, self.offsets[0] + d) = falling(d, d),
+                Row::Head(d) => *self.matrix.at(r, self.offsets[0] + d) = falling_factorial(d, d),
                 Row::Tail(d) => self.write_end(r, self.pieces() - 1, d, 1.0),
                 Row::Waypoint(i) => self.write_end(r, i, 0, 1.0),
                 Row::Continuity(i, d) => {
                     self.write_end(r, i, d, 1.0);
-                    *self.matrix.at(r, self.offsets[i + 1] + d) = -falling(d, d);
+                    *self.matrix.at(r, self.offsets[i + 1] + d) = -falling_factorial(d, d);
                 }
             }
         }
@@ -213,7 +205,7 @@ impl Minco {
         let t = self.durations[i];
         let mut power = 1.0;
         for k in d..self.counts[i] {
-            *self.matrix.at(r, self.offsets[i] + k) = sign * falling(k, d) * power;
+            *self.matrix.at(r, self.offsets[i] + k) = sign * falling_factorial(k, d) * power;
             power *= t;
         }
     }
@@ -223,7 +215,7 @@ impl Minco {
         let c = self.piece(i);
         let mut acc = Vector3::zeros();
         for k in (d..c.len()).rev() {
-            acc = acc * tau + Vector3::from(c[k]) * falling(k, d);
+            acc = acc * tau + Vector3::from(c[k]) * falling_factorial(k, d);
         }
         acc
     }
@@ -238,7 +230,8 @@ impl Minco {
                     for l in 4..c.len() {
                         let p = (k + l - 7) as i32;
                         let dot = Vector3::from(c[k]).dot(&Vector3::from(c[l]));
-                        e += falling(k, 4) * falling(l, 4) * dot * t.powi(p) / p as f64;
+                        e += falling_factorial(k, 4) * falling_factorial(l, 4) * dot * t.powi(p)
+                            / p as f64;
                     }
                 }
                 e
@@ -253,7 +246,7 @@ impl Minco {
             for k in 4..c.len() {
                 for l in 4..c.len() {
                     let p = (k + l - 7) as i32;
-                    let w = falling(k, 4) * falling(l, 4);
+                    let w = falling_factorial(k, 4) * falling_factorial(l, 4);
                     for a in 0..3 {
                         grad_c[o + k][a] += 2.0 * w * c[l][a] * t.powi(p) / p as f64;
                     }

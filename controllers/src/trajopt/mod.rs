@@ -142,7 +142,7 @@ impl<'a> SegmentObjective<'a> {
         self.objective.evaluate(x, grad)
     }
 
-    /// The trajectory at `x` from `start_time`.
+    /// The trajectory at `x` from `start_time` (MINCO at `x`; no cost is evaluated).
     pub fn trajectory(
         &mut self,
         x: &[f64],
@@ -150,16 +150,13 @@ impl<'a> SegmentObjective<'a> {
         initial_body_z: Option<[f64; 3]>,
         description: &str,
     ) -> Result<Trajectory, TrajoptError> {
-        let mut grad = vec![0.0; x.len()];
-        let cost = self.evaluate(x, &mut grad);
-        if !cost.is_finite() {
+        let o = &mut self.objective;
+        if !o.work.decode(o.layout, x, &mut o.slopes) {
             return Err(TrajoptError::InitialGuess(
-                "the trajectory has no finite cost".into(),
+                "MINCO has no solution at these points and durations".into(),
             ));
         }
-        Ok(self
-            .objective
-            .work
+        Ok(o.work
             .minco
             .trajectory(start_time, initial_body_z, description)?)
     }

@@ -57,6 +57,17 @@ use crate::trajectory::{FlatOutput, Trajectory, concat};
 use nalgebra::Vector3;
 use serde::Deserialize;
 
+/// The plan files (`*.toml`) of `dir`, sorted by name: what `gen_trajectories`, the plan
+/// tests and the benchmark iterate over.
+pub fn plan_files(dir: &std::path::Path) -> std::io::Result<Vec<std::path::PathBuf>> {
+    let mut paths = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.path()))
+        .collect::<Result<Vec<_>, _>>()?;
+    paths.retain(|p| p.extension().is_some_and(|x| x == "toml"));
+    paths.sort();
+    Ok(paths)
+}
+
 /// A plan file.
 #[derive(Clone, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -78,11 +89,11 @@ pub struct Plan {
     pub samples_per_piece: usize,
     /// Speed of the initial guess, m/s.
     pub initial_speed: Option<f64>,
-    /// Bounds.
-    pub bounds: PlanBounds,
-    /// Weights.
+    /// `[bounds]`.
+    pub bounds: Bounds,
+    /// `[weights]` (each optional, defaults of [`Weights::default`]).
     #[serde(default)]
-    pub weights: PlanWeights,
+    pub weights: Weights,
     /// The first boundary state.
     pub start: StateSpec,
     /// The segments in order.
@@ -98,51 +109,6 @@ fn default_free_points() -> usize {
 fn default_samples() -> usize {
     16
 }
-fn default_epsilon() -> f64 {
-    0.1
-}
-
-/// `[bounds]`.
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PlanBounds {
-    /// `[min, max]` of `a_T`, m/s².
-    pub thrust_accel: [f64; 2],
-    /// Bound on `‖ω‖`, rad/s.
-    pub angular_velocity_max: f64,
-    /// Bound on `‖v‖`, m/s.
-    pub speed_max: f64,
-    /// `ε` of (50), m/s².
-    #[serde(default = "default_epsilon")]
-    pub min_specific_force: f64,
-}
-
-/// `[weights]`.
-#[derive(Clone, Copy, Debug, Deserialize)]
-#[serde(deny_unknown_fields, default)]
-pub struct PlanWeights {
-    /// W on `a_T²`.
-    pub thrust_accel: f64,
-    /// W on `‖ω‖²`.
-    pub angular_velocity: f64,
-    /// ρ.
-    pub time: f64,
-    /// Penalty weight.
-    pub penalty: f64,
-}
-
-impl Default for PlanWeights {
-    fn default() -> Self {
-        let w = Weights::default();
-        Self {
-            thrust_accel: w.thrust_accel,
-            angular_velocity: w.angular_velocity,
-            time: w.time,
-            penalty: w.penalty,
-        }
-    }
-}
-
 /// A boundary state.
 #[derive(Clone, Copy, Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -205,25 +171,6 @@ impl Plan {
     /// Parses a plan; errors name the line, column and key.
     pub fn from_toml(text: &str) -> Result<Self, TrajoptError> {
         toml::from_str(text).map_err(|e| field("plan", e.to_string().trim_end().to_string()))
-    }
-
-    fn bounds(&self) -> Bounds {
-        Bounds {
-            thrust_accel: self.bounds.thrust_accel,
-            angular_velocity_max: self.bounds.angular_velocity_max,
-            speed_max: self.bounds.speed_max,
-            min_specific_force: self.bounds.min_specific_force,
-        }
-    }
-
-    fn weights(&self) -> Weights {
-        let w = &self.weights;
-        Weights {
-            thrust_accel: w.thrust_accel,
-            angular_velocity: w.angular_velocity,
-            time: w.time,
-            penalty: w.penalty,
-        }
     }
 
     /// `p⁽⁰:⁴⁾` of a boundary state (`name` for messages).
@@ -333,8 +280,8 @@ impl Plan {
                 waypoints,
                 duration,
                 free_points: spec.free_points.unwrap_or(self.free_points),
-                bounds: self.bounds(),
-                weights: self.weights(),
+                bounds: self.bounds,
+                weights: self.weights,
                 wind: self.wind.into(),
                 memory: Memory::hover(self.initial_body_z.into()),
                 samples_per_piece: self.samples_per_piece,

@@ -8,9 +8,11 @@ use super::penalty::{duration_of, smoothed_l1, tau_of};
 use crate::flatness::{Flatness, FlatnessError, Memory};
 use crate::trajectory::FlatOutput;
 use nalgebra::{SMatrix, Vector3, Vector4};
+use serde::Deserialize;
 
-/// Bounds of (48e), (49), (50).
-#[derive(Clone, Copy, Debug, PartialEq)]
+/// Bounds of (48e), (49), (50); the `[bounds]` table of a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
 pub struct Bounds {
     /// `[a_T,min, a_T,max]`, m/s².
     pub thrust_accel: [f64; 2],
@@ -18,12 +20,18 @@ pub struct Bounds {
     pub angular_velocity_max: f64,
     /// `v_max` of (49) on the inertial speed, m/s.
     pub speed_max: f64,
-    /// `ε` of (50), m/s².
+    /// `ε` of (50), m/s² (0.1 when a plan omits it).
+    #[serde(default = "default_min_specific_force")]
     pub min_specific_force: f64,
 }
 
-/// Weights of the cost (48a) and of the penalties.
-#[derive(Clone, Copy, Debug, PartialEq)]
+fn default_min_specific_force() -> f64 {
+    0.1
+}
+
+/// Weights of the cost (48a) and of the penalties; the `[weights]` table of a plan.
+#[derive(Clone, Copy, Debug, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields, default)]
 pub struct Weights {
     /// `W` on `a_T²`, per (m/s²)² s.
     pub thrust_accel: f64,
