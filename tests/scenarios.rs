@@ -155,8 +155,8 @@ fn closed_loop_nominal_scenarios_are_no_worse_than_the_paper() {
 }
 
 /// Optimized trajectories (`examples/plans/`) flown nominal: the window rows of Lu Tab. 2 that
-/// meet both the paper's position and attitude RMS, and the Loop and the Wingover within the
-/// paper's largest errors, 1 m and 0.75 m (Lu §8.4). The other rows do not yet
+/// meet both the paper's position and attitude RMS, and the Loop, the Wingover and the Vertical
+/// Eight within the paper's largest errors, 1 m, 0.75 m and 1 m (Lu §8.4). The other rows do not yet
 /// (examples/results.md).
 #[test]
 fn optimized_flights_meet_the_paper_where_they_do() {
@@ -167,6 +167,7 @@ fn optimized_flights_meet_the_paper_where_they_do() {
         "mpc_window_20deg_8ms_nominal.toml",
         "aerobatic_loop_nominal.toml",
         "aerobatic_wingover_nominal.toml",
+        "aerobatic_vertical_eight_nominal.toml",
     ] {
         let s = fly(scenario);
         assert_eq!(
