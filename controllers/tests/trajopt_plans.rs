@@ -41,6 +41,15 @@ fn every_committed_plan_keeps_its_bounds() {
         );
         for (k, (_, e)) in solution.segments.iter().enumerate() {
             assert!(e.specific_force >= plan.bounds.min_specific_force);
+            // A continuous reference turns at ‖ω‖: the step rate of the 1 ms check equals the
+            // largest ‖ω‖ to within what ω̇ changes in one step.
+            assert!(
+                (e.attitude_rate - e.angular_velocity).abs() <= 0.02 * e.angular_velocity + 0.05,
+                "{} segment {k}: attitude turns at {:.3} rad/s, largest |omega| {:.3} rad/s",
+                path.display(),
+                e.attitude_rate,
+                e.angular_velocity
+            );
             if e.worst_violation > FEASIBILITY {
                 failures.push(format!(
                     "{} segment {k}: {:.2} % ({} at {:.3} s)",
