@@ -6,7 +6,9 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 use vtol_controllers::flatness::{Flatness, Memory};
-use vtol_controllers::trajopt::plan::{Plan, plan_files};
+use vtol_controllers::trajectory::{ARC_MAX_SWEEP, Trajectory};
+use vtol_controllers::trajopt::feasibility::check;
+use vtol_controllers::trajopt::plan::{Plan, PlanPart, plan_files};
 use vtol_controllers::trajopt::solve_segment;
 use vtol_controllers::trajopt::solver_options;
 
@@ -26,9 +28,21 @@ fn segments(c: &mut Criterion) {
         let mut memory = Memory::hover(plan.initial_body_z.into());
         let mut start_times = vec![0.0];
         for part in &solution.segments {
-            start_times.push(start_times.last().unwrap() + part.0.duration);
+            start_times.push(start_times.last().unwrap() + part.duration);
         }
-        for (k, (mut segment, _)) in plan.segments(&flatness).unwrap().into_iter().enumerate() {
+        for (k, part) in plan.segments(&flatness).unwrap().into_iter().enumerate() {
+            let mut segment = match part {
+                PlanPart::Problem(segment, _) => *segment,
+                PlanPart::Arc(arc) => {
+                    // A circle flown as given: not a problem, but its memory carries over.
+                    let given =
+                        Trajectory::new(start_times[k], arc.pieces(ARC_MAX_SWEEP), None, "")
+                            .unwrap();
+                    let wind = plan.wind.into();
+                    let _ = check(&given, &flatness, &wind, &mut memory, &plan.bounds);
+                    continue;
+                }
+            };
             if k == 0 {
                 let part = solution.trajectory.clone();
                 memory = flatness.start_memory(&part, &segment.wind);
@@ -50,13 +64,7 @@ fn segments(c: &mut Criterion) {
             let (part, _) =
                 solve_segment(&segment, &flatness, &options, start_times[k], None, "").unwrap();
             let wind = segment.wind;
-            let _ = vtol_controllers::trajopt::feasibility::check(
-                &part,
-                &flatness,
-                &wind,
-                &mut memory,
-                &segment.bounds,
-            );
+            let _ = check(&part, &flatness, &wind, &mut memory, &segment.bounds);
         }
     }
     group.finish();

@@ -84,7 +84,7 @@ fn write_planned(dir: &std::path::Path) -> Result<(), Box<dyn std::error::Error>
         let worst = solution
             .segments
             .iter()
-            .map(|(_, e)| e.worst_violation)
+            .map(|s| s.extremes.worst_violation)
             .fold(0.0, f64::max);
         println!(
             "{:<24} {:>6} {:>6.2}  planned, {} segments, worst bound violation {:.2} %",

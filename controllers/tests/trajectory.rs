@@ -1255,56 +1255,6 @@ fn level_examples_cruise_at_their_speed() {
     }
 }
 
-#[test]
-fn loiter_examples_fly_the_50_m_circle_at_their_speed() {
-    for speed in [8.0, 12.0, 18.0] {
-        let entry = catalog::loiter(speed).unwrap();
-        assert_eq!(entry.name, format!("loiter_{speed}ms"));
-        let t = &entry.trajectory;
-        assert_eq!(t.initial_body_z, Some([1.0, 0.0, 0.0]));
-        assert!(t.start_state().is_at_rest(0.0) && t.end_state().is_at_rest(1e-9));
-        assert!(t.continuity_error(4) <= 1e-6);
-        assert_eq!(entry.arcs.len(), 1);
-        let (arc_start, arc) = entry.arcs[0];
-        assert!((arc.radius - 50.0).abs() < 1e-12 && (arc.speed() - speed).abs() < 1e-12);
-        let (re, se) = arc_errors(&entry);
-        eprintln!("loiter {speed}: radius error {re:e} m, speed error {se:e} m/s");
-        assert!(re <= 1e-9 && se <= 1e-9, "{speed}: {re:e} m, {se:e} m/s");
-        // Level right-hand circle (centre east of the entry line), 360° of heading in all.
-        assert!(arc.center.y > 40.0 && (arc.center.z + 50.0).abs() < 1e-12);
-        assert!(arc.angular_rate > 0.0 && arc.u.cross(&arc.v).z > 0.0);
-        let ramps = 2.0 * speed * catalog::LOITER_RAMP / (2.0 * arc.radius);
-        assert!(
-            (arc.sweep() + ramps - 2.0 * PI).abs() < 1e-9,
-            "360° of heading: {}",
-            arc.sweep() + ramps
-        );
-        let on_circle = t.evaluate(arc_start + 0.5 * arc.duration);
-        assert!((on_circle.velocity.norm() - speed).abs() < 1e-9);
-        // Speed within 0.5 % of V from the end of the forward transition to the start of the
-        // backward one; out toward north on the entry line.
-        let t_in = catalog::HOVER_HOLD + catalog::transition_time(speed);
-        let t_out = t.end_time() - catalog::HOVER_HOLD - catalog::backward_transition_time(speed);
-        let n = 20_000;
-        for i in 0..=n {
-            let time = t_in + (t_out - t_in) * i as f64 / n as f64;
-            let f = t.evaluate(time);
-            assert!((f.position.z + 50.0).abs() <= 1e-9, "level");
-            assert!(
-                (f.velocity.norm() - speed).abs() <= 0.005 * speed,
-                "{speed}: speed {} at {time}",
-                f.velocity.norm()
-            );
-        }
-        let out = t.evaluate(t_out);
-        assert!((out.velocity - v(speed, 0.0, 0.0)).amax() <= 1e-9);
-        assert!(out.position.y.abs() <= 1e-9);
-        let f = flatness_summary(t, 0.005).unwrap();
-        eprintln!("loiter {speed} m/s: {f:?}");
-        assert!(f.min_thrust_accel.0 > 0.0, "{speed}: {f:?}");
-    }
-}
-
 /// Steps the flatness transform from hover at 1 ms up to `until` (exactly) and returns the
 /// reference there.
 fn flatness_at(t: &Trajectory, until: f64) -> Reference {

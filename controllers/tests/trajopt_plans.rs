@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use vtol_controllers::flatness::Flatness;
-use vtol_controllers::trajopt::plan::{Plan, plan_files};
+use vtol_controllers::trajopt::plan::{Plan, PlanPart, plan_files};
 use vtol_controllers::trajopt::solver_options;
 
 /// The feasibility target: every bound within 2 % along the 1 ms check.
@@ -39,7 +39,7 @@ fn every_committed_plan_keeps_its_bounds() {
             "{} is missing or stale; run `cargo run --release -p vtol-controllers --example gen_trajectories`",
             file.display()
         );
-        for (k, (_, e)) in solution.segments.iter().enumerate() {
+        for (k, e) in solution.segments.iter().map(|s| &s.extremes).enumerate() {
             assert!(e.specific_force >= plan.bounds.min_specific_force);
             // A continuous reference turns at ‖ω‖: the step rate of the 1 ms check equals the
             // largest ‖ω‖ to within what ω̇ changes in one step.
@@ -66,6 +66,44 @@ fn every_committed_plan_keeps_its_bounds() {
         "bounds broken:\n{}",
         failures.join("\n")
     );
+}
+
+/// The loiter plans (Lu §8.3.2) fly their circle as given: the 50 m circle at the plan's speed,
+/// level and right-hand, one full turn, to the accuracy of its order-9 pieces; the banked
+/// transitions start and end at rest.
+#[test]
+fn loiter_plans_fly_their_circle_as_given() {
+    let flatness = Flatness::honghu();
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/plans");
+    for speed in [8.0, 12.0, 18.0] {
+        let plan = read(&dir.join(format!("loiter_{speed}ms.toml")));
+        let parts = plan.segments(&flatness).unwrap();
+        let PlanPart::Arc(arc) = parts[1] else {
+            panic!("loiter_{speed}ms: the second segment is the circle");
+        };
+        assert!((arc.radius - 50.0).abs() < 1e-12 && (arc.speed() - speed).abs() < 1e-12);
+        assert!((arc.sweep() - 2.0 * std::f64::consts::PI).abs() < 1e-12);
+        assert!(
+            arc.angular_rate > 0.0 && arc.u.cross(&arc.v).z > 0.0,
+            "right-hand in NED"
+        );
+        let solution = plan.solve(&flatness, &solver_options()).unwrap();
+        let t = &solution.trajectory;
+        assert!(t.start_state().is_at_rest(0.0) && t.end_state().is_at_rest(1e-6));
+        let t0 = solution.segments[0].duration;
+        let (mut position, mut velocity) = (0.0_f64, 0.0_f64);
+        for i in 0..=4000 {
+            let tau = arc.duration * i as f64 / 4000.0;
+            let (f, exact) = (t.evaluate(t0 + tau), arc.flat_output(tau));
+            position = position.max((f.position - exact.position).norm());
+            velocity = velocity.max((f.velocity.norm() - speed).abs());
+            assert!((f.position.z + 50.0).abs() < 1e-6, "level");
+        }
+        assert!(
+            position <= 1e-6 && velocity <= 1e-6,
+            "loiter_{speed}ms: {position:e} m off the circle, speed off by {velocity:e} m/s"
+        );
+    }
 }
 
 #[test]
@@ -99,6 +137,16 @@ position = [0.0, 0.0, -50.0]
 position = [20.0, 0.0, -50.0]
 "#;
 
+/// A level circle, to follow a segment without an end.
+const ARC: &str = r#"[[segment]]
+[segment.arc]
+center = [20.0, 50.0, -50.0]
+radius = 50.0
+speed = 8.0
+start_bearing_deg = 270.0
+sweep_deg = 90.0
+"#;
+
 #[test]
 fn bad_plans_name_the_field() {
     let cases = [
@@ -115,6 +163,10 @@ fn bad_plans_name_the_field() {
         ),
         (GOOD.replace("position = [20.0, 0.0, -50.0]", "position = [20.0, 0.0, -50.0]\nbank_deg = 10.0"), "segment[0].end"),
         (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), "segment"),
+        (format!("{GOOD}{ARC}"), "segment[0].end"),
+        (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ARC), "segment[0].arc"),
+        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("radius = 50.0", "radius = -50.0")), "segment[1].arc"),
+        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("[[segment]]\n", "[[segment]]\nfree_points = 3\n")), "segment[1]"),
     ];
     for (text, field) in cases {
         let e = error_of(&text);

@@ -57,9 +57,6 @@ pub fn catalog() -> Result<Vec<CatalogEntry>, TrajectoryError> {
         level(15.0)?,
         level(18.0)?,
         level(20.0)?,
-        loiter(8.0)?,
-        loiter(12.0)?,
-        loiter(18.0)?,
         window_single()?,
         window_double()?,
     ])
@@ -423,88 +420,6 @@ pub fn level(speed: f64) -> Result<CatalogEntry, TrajectoryError> {
             dur = 2.0 * HOVER_HOLD + t + tb + LEVEL_CRUISE,
         ),
     )
-}
-
-/// Radius of the loiter examples, m (Lu §8.3.2).
-pub const LOITER_RADIUS: f64 = 50.0;
-/// Curvature ramp time into and out of the loiter circle, s.
-pub const LOITER_RAMP: f64 = 2.0;
-
-/// `loiter_<V>ms.json`: hover 2 s, forward transition toward north to `speed`
-/// ([`transition_time`]), 2 s straight, clothoid-like ramp into a level right-hand circle of
-/// radius [`LOITER_RADIUS`], one full turn (360° of heading, ramps included), ramp out, 2 s
-/// straight north, backward transition ([`backward_transition_time`]), hover 2 s (Lu §8.3.2, Fig. 18–20). The circle is
-/// recorded in [`CatalogEntry::arcs`].
-pub fn loiter(speed: f64) -> Result<CatalogEntry, TrajectoryError> {
-    let name = match speed as u32 {
-        8 => "loiter_8ms",
-        12 => "loiter_12ms",
-        18 => "loiter_18ms",
-        _ => {
-            return Err(TrajectoryError::MinSnap(format!(
-                "no loiter example for {speed} m/s"
-            )));
-        }
-    };
-    let north = Vector3::x();
-    let ramp = LOITER_RAMP;
-    let t_acc = transition_time(speed);
-    let t_dec = backward_transition_time(speed);
-    let d = 0.5 * speed * t_acc;
-    let db = 0.5 * speed * t_dec;
-    let p0 = origin();
-    let p1 = p0 + d * north;
-    let mut pieces = vec![
-        Piece::hover(p0, HOVER_HOLD),
-        Piece::hermite(
-            t_acc,
-            &FlatOutput::hover(p0),
-            &FlatOutput::constant_velocity(p1, speed * north),
-        ),
-    ];
-    let (turn, arc_offset, arc) = line_circle_line(
-        p1,
-        north,
-        Vector3::y(),
-        speed,
-        LOITER_RADIUS,
-        2.0 * PI,
-        ramp,
-    )?;
-    pieces.extend(turn);
-    let e = pieces[pieces.len() - 1].end_state();
-    let p_end = e.position + db * e.velocity / speed;
-    pieces.push(Piece::hermite(
-        t_dec,
-        &FlatOutput::constant_velocity(e.position, e.velocity),
-        &FlatOutput::hover(p_end),
-    ));
-    pieces.push(Piece::hover(p_end, HOVER_HOLD));
-    let arc_start = HOVER_HOLD + t_acc + arc_offset;
-    let duration: f64 = pieces.iter().map(|p| p.duration).sum();
-    let trajectory = Trajectory::new(
-        0.0,
-        pieces,
-        Some([1.0, 0.0, 0.0]),
-        format!(
-            "Loiter at {speed} m/s (Lu et al. §8.3.2, Fig. 18-20; one of the speeds of Fig. 20): \
-             hover 2 s at the origin, 50 m altitude; forward transition toward north to \
-             {speed} m/s in {t_acc} s ({d:.2} m); 2 s straight; {ramp:.2} s curvature ramp \
-             into a level right-hand circle of radius {LOITER_RADIUS} m ({w:.3} rad/s, \
-             centripetal {ac:.2} m/s^2, {arc_deg:.1} deg on the circle); {ramp:.2} s ramp \
-             out (360 deg of heading in all); 2 s straight toward north; backward transition \
-             to hover in {t_dec} s ({db:.2} m); hover 2 s. {duration:.3} s in all, level \
-             (z = -50 m) throughout. initial_body_z [1,0,0]: upright (y_b east).",
-            w = speed / LOITER_RADIUS,
-            ac = speed * speed / LOITER_RADIUS,
-            arc_deg = arc.sweep().to_degrees(),
-        ),
-    )?;
-    Ok(CatalogEntry {
-        name,
-        trajectory,
-        arcs: vec![(arc_start, arc)],
-    })
 }
 
 /// Thrust-acceleration bounds of eq. (64) for the window states, m/s² (Lu §8.2).

@@ -38,6 +38,21 @@
 //! time = 12.0                        # optional: fixes the segment's end time
 //! ```
 //!
+//! A segment may instead be a constant-speed level circle, flown as given and not optimized
+//! (Lu §8.3.2: the loiter circle "is first determined manually", the banked transitions into
+//! and out of it are problems (48)). The segment before it has no `[segment.end]`: it ends in
+//! the circle's first state `p⁽⁰:⁴⁾`, and the segment after starts from the circle's last.
+//!
+//! ```toml
+//! [[segment]]
+//! [segment.arc]
+//! center = [60.0, 50.0, -50.0]       # m (NED); the circle is level
+//! radius = 50.0                      # m
+//! speed = 12.0                       # m/s
+//! start_bearing_deg = 270.0          # where it starts, seen from the centre (from north, clockwise)
+//! sweep_deg = 360.0                  # heading change: > 0 turns right, < 0 left
+//! ```
+//!
 //! A boundary state is one of: at rest (`velocity` omitted or zero); steady straight flight
 //! (`velocity` alone: acceleration 0); an SE(3) pose (`velocity` with `angle_of_attack_deg`,
 //! optional `bank_deg` and `heading_deg`, see [`super::boundary::pose_rotation`]); or explicit
@@ -53,7 +68,7 @@ use super::{
     Weights, field, solve_segment,
 };
 use crate::flatness::{Flatness, Memory};
-use crate::trajectory::{FlatOutput, Trajectory, concat};
+use crate::trajectory::{ARC_MAX_SWEEP, CircularArc, FlatOutput, Trajectory, concat};
 use nalgebra::Vector3;
 use serde::Deserialize;
 
@@ -143,8 +158,86 @@ pub struct SegmentSpec {
     pub free_points: Option<usize>,
     /// Speed of the initial guess (overrides the plan's), m/s.
     pub initial_speed: Option<f64>,
-    /// The state at the segment's end.
-    pub end: StateSpec,
+    /// The state at the segment's end; omitted before an arc, which gives it.
+    pub end: Option<StateSpec>,
+    /// A circle flown as given instead of a problem (48).
+    pub arc: Option<ArcSpec>,
+}
+
+/// A `[segment.arc]`: a level circle at constant speed.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArcSpec {
+    /// Centre, m (NED).
+    pub center: [f64; 3],
+    /// Radius, m.
+    pub radius: f64,
+    /// Speed, m/s.
+    pub speed: f64,
+    /// Bearing of the first point seen from the centre, degrees from north, clockwise.
+    pub start_bearing_deg: f64,
+    /// Heading change, degrees: positive turns right (clockwise seen from above).
+    pub sweep_deg: f64,
+}
+
+impl ArcSpec {
+    /// The circle, or what is wrong with it (`name` for messages).
+    pub fn arc(&self, name: &str) -> Result<CircularArc, TrajoptError> {
+        let numbers = [
+            self.radius,
+            self.speed,
+            self.start_bearing_deg,
+            self.sweep_deg,
+        ];
+        if !(self.center.iter().chain(&numbers).all(|x| x.is_finite())) {
+            return Err(field(
+                name,
+                "center, radius, speed and angles must be finite",
+            ));
+        }
+        if self.radius <= 0.0 || self.speed <= 0.0 || self.sweep_deg == 0.0 {
+            return Err(field(
+                name,
+                "radius and speed must be positive and sweep_deg non-zero",
+            ));
+        }
+        let bearing = |deg: f64| Vector3::new(deg.to_radians().cos(), deg.to_radians().sin(), 0.0);
+        let rate = self.sweep_deg.signum() * self.speed / self.radius;
+        Ok(CircularArc {
+            center: self.center.into(),
+            radius: self.radius,
+            u: bearing(self.start_bearing_deg),
+            // Clockwise seen from above (NED: x north, y east) moves toward the bearing + 90°.
+            v: bearing(self.start_bearing_deg + 90.0),
+            start_angle: 0.0,
+            angular_rate: rate,
+            duration: self.sweep_deg.to_radians() / rate,
+        })
+    }
+}
+
+/// One part of a plan: a problem (48) with the time it starts at (`None` when not fixed), or
+/// a circle flown as given.
+#[derive(Clone, Debug)]
+pub enum PlanPart {
+    /// A problem (48).
+    Problem(Box<Segment>, Option<f64>),
+    /// A level circle.
+    Arc(CircularArc),
+}
+
+/// What became of one `[[segment]]`: its duration and pieces, the solver's report (`None`
+/// for an arc) and the dense check of the result.
+#[derive(Clone, Debug)]
+pub struct PlanSegment {
+    /// Duration, s.
+    pub duration: f64,
+    /// Polynomial pieces.
+    pub pieces: usize,
+    /// The L-BFGS report of a problem (48); `None` for an arc.
+    pub solve: Option<SegmentReport>,
+    /// The 1 ms check.
+    pub extremes: Extremes,
 }
 
 /// A waypoint.
@@ -164,7 +257,7 @@ pub struct PlanSolution {
     /// The whole trajectory.
     pub trajectory: Trajectory,
     /// Per segment.
-    pub segments: Vec<(SegmentReport, Extremes)>,
+    pub segments: Vec<PlanSegment>,
 }
 
 impl Plan {
@@ -236,12 +329,9 @@ impl Plan {
         Ok(state)
     }
 
-    /// The segments as problems (48), with the time each starts at (`None` when not fixed);
-    /// the flatness memory of each is set by [`solve`](Self::solve).
-    pub fn segments(
-        &self,
-        flatness: &Flatness,
-    ) -> Result<Vec<(Segment, Option<f64>)>, TrajoptError> {
+    /// The segments in order: problems (48) with the time each starts at (`None` when not
+    /// fixed; the flatness memory of each is set by [`solve`](Self::solve)), and arcs.
+    pub fn segments(&self, flatness: &Flatness) -> Result<Vec<PlanPart>, TrajoptError> {
         if self.segment.is_empty() {
             return Err(field("segment", "a plan needs at least one [[segment]]"));
         }
@@ -249,52 +339,111 @@ impl Plan {
         let mut start_time = Some(self.start.time.unwrap_or(0.0));
         let mut out = Vec::with_capacity(self.segment.len());
         for (k, spec) in self.segment.iter().enumerate() {
-            let name = format!("segment[{k}]");
-            let end = self.state(&spec.end, &format!("{name}.end"), flatness)?;
-            let relative = |t: Option<f64>, what: &str| -> Result<Option<f64>, TrajoptError> {
-                match (t, start_time) {
-                    (None, _) => Ok(None),
-                    (Some(t), Some(t0)) => Ok(Some(t - t0)),
-                    (Some(_), None) => Err(field(
-                        format!("{name}.{what}"),
-                        "a time needs the segment's start to have one (give the previous end a time)",
-                    )),
-                }
-            };
-            let waypoints = spec
-                .waypoints
-                .iter()
-                .enumerate()
-                .map(|(j, w)| {
-                    Ok(SegmentWaypoint {
-                        position: w.position.into(),
-                        time: relative(w.time, &format!("waypoints[{j}].time"))?,
-                    })
-                })
-                .collect::<Result<Vec<_>, TrajoptError>>()?;
-            let duration = relative(spec.end.time, "end.time")?;
-            let segment = Segment {
-                start,
-                end,
-                ends: (EndCondition::Snap, EndCondition::Snap),
-                waypoints,
-                duration,
-                free_points: spec.free_points.unwrap_or(self.free_points),
-                bounds: self.bounds,
-                weights: self.weights,
-                wind: self.wind.into(),
-                memory: Memory::hover(self.initial_body_z.into()),
-                samples_per_piece: self.samples_per_piece,
-                initial_speed: spec
-                    .initial_speed
-                    .or(self.initial_speed)
-                    .unwrap_or(0.5 * self.bounds.speed_max),
-            };
-            out.push((segment, start_time));
-            start = end;
-            start_time = spec.end.time;
+            if let Some(arc) = &spec.arc {
+                let arc = self.arc(k, spec, arc)?;
+                start = arc.flat_output(arc.duration);
+                start_time = start_time.map(|t| t + arc.duration);
+                out.push(PlanPart::Arc(arc));
+                continue;
+            }
+            let segment = self.problem(k, spec, start, start_time, flatness)?;
+            start = segment.end;
+            out.push(PlanPart::Problem(Box::new(segment), start_time));
+            start_time = spec.end.and_then(|e| e.time);
         }
         Ok(out)
+    }
+
+    /// The arc of `segment[k]`, which must not follow the start or carry problem keys.
+    fn arc(
+        &self,
+        k: usize,
+        spec: &SegmentSpec,
+        arc: &ArcSpec,
+    ) -> Result<CircularArc, TrajoptError> {
+        let name = format!("segment[{k}]");
+        if k == 0 {
+            return Err(field(
+                format!("{name}.arc"),
+                "a plan starts with a problem (48) from its start state, not with an arc",
+            ));
+        }
+        if spec.end.is_some()
+            || !spec.waypoints.is_empty()
+            || spec.free_points.is_some()
+            || spec.initial_speed.is_some()
+        {
+            return Err(field(
+                name,
+                "an arc takes no end, waypoints, free_points or initial_speed",
+            ));
+        }
+        arc.arc(&format!("{name}.arc"))
+    }
+
+    /// `segment[k]` as a problem (48) from `start`; its end is its `[segment.end]`, or the
+    /// first state of the arc that follows it.
+    fn problem(
+        &self,
+        k: usize,
+        spec: &SegmentSpec,
+        start: FlatOutput,
+        start_time: Option<f64>,
+        flatness: &Flatness,
+    ) -> Result<Segment, TrajoptError> {
+        let name = format!("segment[{k}]");
+        let next_arc = self.segment.get(k + 1).and_then(|n| n.arc.as_ref());
+        let end = match (&spec.end, next_arc) {
+            (Some(end), None) => self.state(end, &format!("{name}.end"), flatness)?,
+            (None, Some(arc)) => arc
+                .arc(&format!("segment[{}].arc", k + 1))?
+                .flat_output(0.0),
+            (None, None) => return Err(field(name, "needs a [segment.end]")),
+            (Some(_), Some(_)) => {
+                return Err(field(
+                    format!("{name}.end"),
+                    "must be omitted before an arc: the segment ends in the arc's first state",
+                ));
+            }
+        };
+        let relative = |t: Option<f64>, what: &str| -> Result<Option<f64>, TrajoptError> {
+            match (t, start_time) {
+                (None, _) => Ok(None),
+                (Some(t), Some(t0)) => Ok(Some(t - t0)),
+                (Some(_), None) => Err(field(
+                    format!("{name}.{what}"),
+                    "a time needs the segment's start to have one (give the previous end a time)",
+                )),
+            }
+        };
+        let waypoints = spec
+            .waypoints
+            .iter()
+            .enumerate()
+            .map(|(j, w)| {
+                Ok(SegmentWaypoint {
+                    position: w.position.into(),
+                    time: relative(w.time, &format!("waypoints[{j}].time"))?,
+                })
+            })
+            .collect::<Result<Vec<_>, TrajoptError>>()?;
+        Ok(Segment {
+            start,
+            end,
+            ends: (EndCondition::Snap, EndCondition::Snap),
+            waypoints,
+            duration: relative(spec.end.and_then(|e| e.time), "end.time")?,
+            free_points: spec.free_points.unwrap_or(self.free_points),
+            bounds: self.bounds,
+            weights: self.weights,
+            wind: self.wind.into(),
+            memory: Memory::hover(self.initial_body_z.into()),
+            samples_per_piece: self.samples_per_piece,
+            initial_speed: spec
+                .initial_speed
+                .or(self.initial_speed)
+                .unwrap_or(0.5 * self.bounds.speed_max),
+        })
     }
 
     /// Solves every segment in order and joins them. Each segment's flatness memory is the
@@ -312,37 +461,49 @@ impl Plan {
         let mut memory = Memory::hover(z.normalize());
         let mut t0 = 0.0;
         let (mut parts, mut segments) = (vec![], vec![]);
-        for (k, (mut segment, fixed_start)) in self.segments(flatness)?.into_iter().enumerate() {
-            if let Some(t) = fixed_start
-                && (t - t0).abs() > 1e-9 * t.abs().max(1.0)
-            {
-                return Err(field(
-                    format!("segment[{k}]"),
-                    format!(
-                        "starts at the fixed time {t} s but the previous segments end at {t0} s"
-                    ),
-                ));
-            }
-            segment.memory = memory;
-            let (part, report) = if k == 0 && segment.start.velocity.norm() == 0.0 {
-                solve_from_hover(&mut segment, flatness, options, self, &z.normalize())
-            } else {
-                solve_segment(
-                    &segment,
-                    flatness,
-                    options,
-                    t0,
-                    Some(self.initial_body_z),
-                    &self.description,
-                )
-            }
-            .map_err(|e| in_segment(k, e))?;
-            memory = segment.memory;
-            let extremes = check(&part, flatness, &wind, &mut memory, &segment.bounds)
+        for (k, part) in self.segments(flatness)?.into_iter().enumerate() {
+            let (trajectory, solve) = match part {
+                PlanPart::Problem(mut segment, fixed_start) => {
+                    if let Some(t) = fixed_start
+                        && (t - t0).abs() > 1e-9 * t.abs().max(1.0)
+                    {
+                        return Err(field(
+                            format!("segment[{k}]"),
+                            format!(
+                                "starts at the fixed time {t} s but the previous segments end at {t0} s"
+                            ),
+                        ));
+                    }
+                    segment.memory = memory;
+                    let (part, report) = self
+                        .solve_problem(k, &mut segment, flatness, options, t0)
+                        .map_err(|e| in_segment(k, e))?;
+                    // From hover the flight starts with the memory the flatness unit takes
+                    // from the whole result; check (and go on) with that one.
+                    memory = if k == 0 && segment.start.velocity.norm() == 0.0 {
+                        flatness.start_memory(&part, &wind)
+                    } else {
+                        segment.memory
+                    };
+                    (part, Some(report))
+                }
+                PlanPart::Arc(arc) => {
+                    let pieces = arc.pieces(ARC_MAX_SWEEP);
+                    let part = Trajectory::new(t0, pieces, Some(self.initial_body_z), "")
+                        .map_err(|e| in_segment(k, e.into()))?;
+                    (part, None)
+                }
+            };
+            let extremes = check(&trajectory, flatness, &wind, &mut memory, &self.bounds)
                 .map_err(|e| in_segment(k, e.into()))?;
-            t0 = part.end_time();
-            parts.push(part);
-            segments.push((report, extremes));
+            t0 = trajectory.end_time();
+            segments.push(PlanSegment {
+                duration: trajectory.duration(),
+                pieces: trajectory.pieces.len(),
+                solve,
+                extremes,
+            });
+            parts.push(trajectory);
         }
         let mut trajectory = concat(&parts)?;
         trajectory.description = self.description.clone();
@@ -351,6 +512,30 @@ impl Plan {
             trajectory,
             segments,
         })
+    }
+
+    /// One problem (48) from `t0`; the first from hover through [`solve_from_hover`].
+    fn solve_problem(
+        &self,
+        k: usize,
+        segment: &mut Segment,
+        flatness: &Flatness,
+        options: &LbfgsOptions,
+        t0: f64,
+    ) -> Result<(Trajectory, SegmentReport), TrajoptError> {
+        let z = Vector3::from(self.initial_body_z).normalize();
+        if k == 0 && segment.start.velocity.norm() == 0.0 {
+            solve_from_hover(segment, flatness, options, self, &z)
+        } else {
+            solve_segment(
+                segment,
+                flatness,
+                options,
+                t0,
+                Some(self.initial_body_z),
+                &self.description,
+            )
+        }
     }
 }
 

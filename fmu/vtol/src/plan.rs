@@ -44,16 +44,20 @@ pub fn table(plan: &Plan, solution: &PlanSolution, wall: f64) -> String {
         s,
         "segment  duration s  pieces  iterations  evaluations  cost  termination  a_T m/s^2  |omega| deg/s  |v| m/s  worst violation"
     );
-    for (k, (r, e)) in solution.segments.iter().enumerate() {
+    for (k, part) in solution.segments.iter().enumerate() {
+        let e = &part.extremes;
+        let solve = match &part.solve {
+            Some(r) => format!(
+                "{:>10}  {:>11}  {:.4e}  {:?}",
+                r.iterations, r.evaluations, r.cost, r.termination
+            ),
+            None => format!("{:>10}  {:>11}  {:>10}  arc (given)", "-", "-", "-"),
+        };
         let _ = writeln!(
             s,
-            "{k:>7}  {:>10.3}  {:>6}  {:>10}  {:>11}  {:.4e}  {:?}  [{:.2}, {:.2}]  {:.0}  {:.2}  {:.2} % ({} at {:.3} s)",
-            r.duration,
-            r.pieces,
-            r.iterations,
-            r.evaluations,
-            r.cost,
-            r.termination,
+            "{k:>7}  {:>10.3}  {:>6}  {solve}  [{:.2}, {:.2}]  {:.0}  {:.2}  {:.2} % ({} at {:.3} s)",
+            part.duration,
+            part.pieces,
             e.thrust_accel[0],
             e.thrust_accel[1],
             e.angular_velocity.to_degrees(),
