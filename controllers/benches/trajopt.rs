@@ -6,7 +6,7 @@ use criterion::{Criterion, criterion_group, criterion_main};
 use std::hint::black_box;
 use std::path::Path;
 use vtol_controllers::flatness::{Flatness, Memory};
-use vtol_controllers::trajectory::{ARC_MAX_SWEEP, Trajectory};
+use vtol_controllers::trajectory::Trajectory;
 use vtol_controllers::trajopt::feasibility::check;
 use vtol_controllers::trajopt::plan::{Plan, PlanPart, plan_files};
 use vtol_controllers::trajopt::solve_segment;
@@ -33,11 +33,9 @@ fn segments(c: &mut Criterion) {
         for (k, part) in plan.segments(&flatness).unwrap().into_iter().enumerate() {
             let mut segment = match part {
                 PlanPart::Problem(segment, _) => *segment,
-                PlanPart::Arc(arc) => {
-                    // A circle flown as given: not a problem, but its memory carries over.
-                    let given =
-                        Trajectory::new(start_times[k], arc.pieces(ARC_MAX_SWEEP), None, "")
-                            .unwrap();
+                PlanPart::Given(path) => {
+                    // A path flown as given: not a problem, but its memory carries over.
+                    let given = Trajectory::new(start_times[k], path.pieces(), None, "").unwrap();
                     let wind = plan.wind.into();
                     let _ = check(&given, &flatness, &wind, &mut memory, &plan.bounds);
                     continue;

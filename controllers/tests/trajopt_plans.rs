@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 use vtol_controllers::flatness::Flatness;
-use vtol_controllers::trajopt::plan::{Plan, PlanPart, plan_files};
+use vtol_controllers::trajopt::plan::{GivenPath, Plan, PlanPart, plan_files};
 use vtol_controllers::trajopt::solver_options;
 
 /// The feasibility target: every bound within 2 % along the 1 ms check.
@@ -78,7 +78,7 @@ fn loiter_plans_fly_their_circle_as_given() {
     for speed in [8.0, 12.0, 18.0] {
         let plan = read(&dir.join(format!("loiter_{speed}ms.toml")));
         let parts = plan.segments(&flatness).unwrap();
-        let PlanPart::Arc(arc) = parts[1] else {
+        let PlanPart::Given(GivenPath::Arc(arc)) = parts[1] else {
             panic!("loiter_{speed}ms: the second segment is the circle");
         };
         assert!((arc.radius - 50.0).abs() < 1e-12 && (arc.speed() - speed).abs() < 1e-12);
@@ -104,6 +104,35 @@ fn loiter_plans_fly_their_circle_as_given() {
             "loiter_{speed}ms: {position:e} m off the circle, speed off by {velocity:e} m/s"
         );
     }
+}
+
+/// A `[segment.line]` is flown as given: the cruise of a hover → 8 m/s → hover plan is the
+/// straight line at 8 m/s, and the transitions join it C⁴.
+#[test]
+fn a_line_is_flown_as_given() {
+    let text = format!(
+        "{}{LINE}[[segment]]\n[segment.end]\nposition = [46.0, 0.0, -50.0]\n",
+        GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", "")
+    );
+    let plan = Plan::from_toml(&text).unwrap();
+    let solution = plan.solve(&Flatness::honghu(), &solver_options()).unwrap();
+    let t = &solution.trajectory;
+    assert!(solution.segments[1].solve.is_none() && solution.segments[1].duration == 2.0);
+    let t0 = solution.segments[0].duration;
+    for i in 0..=200 {
+        let tau = 2.0 * i as f64 / 200.0;
+        let f = t.evaluate(t0 + tau);
+        let expected = nalgebra::Vector3::new(20.0 + 8.0 * tau, 0.0, -50.0);
+        assert!(
+            (f.position - expected).norm() < 1e-9,
+            "{tau}: {:?}",
+            f.position
+        );
+        assert!((f.velocity - nalgebra::Vector3::new(8.0, 0.0, 0.0)).norm() < 1e-9);
+        assert!(f.acceleration.norm() < 1e-9);
+    }
+    assert!(t.continuity_error(4) <= 1e-6);
+    assert!(t.start_state().is_at_rest(0.0) && t.end_state().is_at_rest(1e-6));
 }
 
 #[test]
@@ -147,6 +176,14 @@ start_bearing_deg = 270.0
 sweep_deg = 90.0
 "#;
 
+/// A straight line, to follow a segment without an end.
+const LINE: &str = r#"[[segment]]
+[segment.line]
+start = [20.0, 0.0, -50.0]
+velocity = [8.0, 0.0, 0.0]
+duration = 2.0
+"#;
+
 #[test]
 fn bad_plans_name_the_field() {
     let cases = [
@@ -164,9 +201,11 @@ fn bad_plans_name_the_field() {
         (GOOD.replace("position = [20.0, 0.0, -50.0]", "position = [20.0, 0.0, -50.0]\nbank_deg = 10.0"), "segment[0].end"),
         (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), "segment"),
         (format!("{GOOD}{ARC}"), "segment[0].end"),
-        (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ARC), "segment[0].arc"),
+        (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ARC), "segment[0]: a plan starts with a problem"),
         (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("radius = 50.0", "radius = -50.0")), "segment[1].arc"),
         (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("[[segment]]\n", "[[segment]]\nfree_points = 3\n")), "segment[1]"),
+        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), LINE.replace("duration = 2.0", "duration = -2.0")), "segment[1].line"),
+        (format!("{}{ARC}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), LINE.replace("[[segment]]\n", "")), "segment[1]: give either"),
     ];
     for (text, field) in cases {
         let e = error_of(&text);

@@ -38,10 +38,11 @@
 //! time = 12.0                        # optional: fixes the segment's end time
 //! ```
 //!
-//! A segment may instead be a constant-speed level circle, flown as given and not optimized
-//! (Lu §8.3.2: the loiter circle "is first determined manually", the banked transitions into
-//! and out of it are problems (48)). The segment before it has no `[segment.end]`: it ends in
-//! the circle's first state `p⁽⁰:⁴⁾`, and the segment after starts from the circle's last.
+//! A segment may instead be a path flown as given, not optimized: a constant-speed level
+//! circle (Lu §8.3.2: the loiter circle "is first determined manually", the banked transitions
+//! into and out of it are problems (48)) or a straight line at constant velocity (the cruise of
+//! §8.3.1 between the transitions). The segment before it has no `[segment.end]`: it ends in
+//! the path's first state `p⁽⁰:⁴⁾`, and the segment after starts from the path's last.
 //!
 //! ```toml
 //! [[segment]]
@@ -51,6 +52,12 @@
 //! speed = 12.0                       # m/s
 //! start_bearing_deg = 270.0          # where it starts, seen from the centre (from north, clockwise)
 //! sweep_deg = 360.0                  # heading change: > 0 turns right, < 0 left
+//!
+//! [[segment]]
+//! [segment.line]
+//! start = [40.0, 0.0, -50.0]         # m
+//! velocity = [18.0, 0.0, 0.0]        # m/s
+//! duration = 6.0                     # s
 //! ```
 //!
 //! A boundary state is one of: at rest (`velocity` omitted or zero); steady straight flight
@@ -68,7 +75,7 @@ use super::{
     Weights, field, solve_segment,
 };
 use crate::flatness::{Flatness, Memory};
-use crate::trajectory::{ARC_MAX_SWEEP, CircularArc, FlatOutput, Trajectory, concat};
+use crate::trajectory::{ARC_MAX_SWEEP, CircularArc, FlatOutput, Piece, Trajectory, concat};
 use nalgebra::Vector3;
 use serde::Deserialize;
 
@@ -158,10 +165,111 @@ pub struct SegmentSpec {
     pub free_points: Option<usize>,
     /// Speed of the initial guess (overrides the plan's), m/s.
     pub initial_speed: Option<f64>,
-    /// The state at the segment's end; omitted before an arc, which gives it.
+    /// The state at the segment's end; omitted before a given path, which gives it.
     pub end: Option<StateSpec>,
     /// A circle flown as given instead of a problem (48).
     pub arc: Option<ArcSpec>,
+    /// A straight line flown as given instead of a problem (48).
+    pub line: Option<LineSpec>,
+}
+
+/// A `[segment.line]`: straight flight at constant velocity.
+#[derive(Clone, Copy, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct LineSpec {
+    /// First position, m (NED).
+    pub start: [f64; 3],
+    /// Velocity, m/s.
+    pub velocity: [f64; 3],
+    /// Duration, s.
+    pub duration: f64,
+}
+
+/// A path flown as stated, not optimized.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum GivenPath {
+    /// A level circle at constant speed.
+    Arc(CircularArc),
+    /// Straight flight at constant velocity from `start` for `duration`.
+    Line {
+        /// First position, m.
+        start: Vector3<f64>,
+        /// Velocity, m/s.
+        velocity: Vector3<f64>,
+        /// Duration, s.
+        duration: f64,
+    },
+}
+
+impl GivenPath {
+    /// Duration, s.
+    pub fn duration(&self) -> f64 {
+        match self {
+            Self::Arc(arc) => arc.duration,
+            Self::Line { duration, .. } => *duration,
+        }
+    }
+
+    /// The exact state `p⁽⁰:⁴⁾` at local time `tau`.
+    pub fn state(&self, tau: f64) -> FlatOutput {
+        match self {
+            Self::Arc(arc) => arc.flat_output(tau),
+            Self::Line {
+                start, velocity, ..
+            } => FlatOutput::constant_velocity(start + velocity * tau, *velocity),
+        }
+    }
+
+    /// The path as polynomial pieces (an arc's are C⁴ order-9 pieces on the exact circle).
+    pub fn pieces(&self) -> Vec<Piece> {
+        match self {
+            Self::Arc(arc) => arc.pieces(ARC_MAX_SWEEP),
+            Self::Line { duration, .. } => {
+                vec![Piece::hermite(
+                    *duration,
+                    &self.state(0.0),
+                    &self.state(*duration),
+                )]
+            }
+        }
+    }
+}
+
+impl LineSpec {
+    /// The line, or what is wrong with it (`name` for messages).
+    pub fn line(&self, name: &str) -> Result<GivenPath, TrajoptError> {
+        let all = self
+            .start
+            .iter()
+            .chain(&self.velocity)
+            .chain([&self.duration]);
+        if !all.into_iter().all(|x| x.is_finite()) || self.duration <= 0.0 {
+            return Err(field(
+                name,
+                "start and velocity must be finite, duration positive",
+            ));
+        }
+        Ok(GivenPath::Line {
+            start: self.start.into(),
+            velocity: self.velocity.into(),
+            duration: self.duration,
+        })
+    }
+}
+
+impl SegmentSpec {
+    /// The path flown as given of `segment[k]`, if it is one.
+    fn given(&self, k: usize) -> Result<Option<GivenPath>, TrajoptError> {
+        match (&self.arc, &self.line) {
+            (None, None) => Ok(None),
+            (Some(arc), None) => Ok(Some(GivenPath::Arc(arc.arc(&format!("segment[{k}].arc"))?))),
+            (None, Some(line)) => Ok(Some(line.line(&format!("segment[{k}].line"))?)),
+            (Some(_), Some(_)) => Err(field(
+                format!("segment[{k}]"),
+                "give either an arc or a line, not both",
+            )),
+        }
+    }
 }
 
 /// A `[segment.arc]`: a level circle at constant speed.
@@ -222,19 +330,19 @@ impl ArcSpec {
 pub enum PlanPart {
     /// A problem (48).
     Problem(Box<Segment>, Option<f64>),
-    /// A level circle.
-    Arc(CircularArc),
+    /// A path flown as given.
+    Given(GivenPath),
 }
 
 /// What became of one `[[segment]]`: its duration and pieces, the solver's report (`None`
-/// for an arc) and the dense check of the result.
+/// for a given path) and the dense check of the result.
 #[derive(Clone, Debug)]
 pub struct PlanSegment {
     /// Duration, s.
     pub duration: f64,
     /// Polynomial pieces.
     pub pieces: usize,
-    /// The L-BFGS report of a problem (48); `None` for an arc.
+    /// The L-BFGS report of a problem (48); `None` for a given path.
     pub solve: Option<SegmentReport>,
     /// The 1 ms check.
     pub extremes: Extremes,
@@ -330,7 +438,7 @@ impl Plan {
     }
 
     /// The segments in order: problems (48) with the time each starts at (`None` when not
-    /// fixed; the flatness memory of each is set by [`solve`](Self::solve)), and arcs.
+    /// fixed; the flatness memory of each is set by [`solve`](Self::solve)), and given paths.
     pub fn segments(&self, flatness: &Flatness) -> Result<Vec<PlanPart>, TrajoptError> {
         if self.segment.is_empty() {
             return Err(field("segment", "a plan needs at least one [[segment]]"));
@@ -339,11 +447,11 @@ impl Plan {
         let mut start_time = Some(self.start.time.unwrap_or(0.0));
         let mut out = Vec::with_capacity(self.segment.len());
         for (k, spec) in self.segment.iter().enumerate() {
-            if let Some(arc) = &spec.arc {
-                let arc = self.arc(k, spec, arc)?;
-                start = arc.flat_output(arc.duration);
-                start_time = start_time.map(|t| t + arc.duration);
-                out.push(PlanPart::Arc(arc));
+            if let Some(path) = spec.given(k)? {
+                self.check_given(k, spec)?;
+                start = path.state(path.duration());
+                start_time = start_time.map(|t| t + path.duration());
+                out.push(PlanPart::Given(path));
                 continue;
             }
             let segment = self.problem(k, spec, start, start_time, flatness)?;
@@ -354,18 +462,13 @@ impl Plan {
         Ok(out)
     }
 
-    /// The arc of `segment[k]`, which must not follow the start or carry problem keys.
-    fn arc(
-        &self,
-        k: usize,
-        spec: &SegmentSpec,
-        arc: &ArcSpec,
-    ) -> Result<CircularArc, TrajoptError> {
+    /// A given path must not be the first segment or carry problem keys.
+    fn check_given(&self, k: usize, spec: &SegmentSpec) -> Result<(), TrajoptError> {
         let name = format!("segment[{k}]");
         if k == 0 {
             return Err(field(
-                format!("{name}.arc"),
-                "a plan starts with a problem (48) from its start state, not with an arc",
+                name,
+                "a plan starts with a problem (48) from its start state, not with a given path",
             ));
         }
         if spec.end.is_some()
@@ -375,14 +478,14 @@ impl Plan {
         {
             return Err(field(
                 name,
-                "an arc takes no end, waypoints, free_points or initial_speed",
+                "an arc or a line takes no end, waypoints, free_points or initial_speed",
             ));
         }
-        arc.arc(&format!("{name}.arc"))
+        Ok(())
     }
 
     /// `segment[k]` as a problem (48) from `start`; its end is its `[segment.end]`, or the
-    /// first state of the arc that follows it.
+    /// first state of the given path that follows it.
     fn problem(
         &self,
         k: usize,
@@ -392,17 +495,18 @@ impl Plan {
         flatness: &Flatness,
     ) -> Result<Segment, TrajoptError> {
         let name = format!("segment[{k}]");
-        let next_arc = self.segment.get(k + 1).and_then(|n| n.arc.as_ref());
-        let end = match (&spec.end, next_arc) {
+        let next = match self.segment.get(k + 1) {
+            Some(spec) => spec.given(k + 1)?,
+            None => None,
+        };
+        let end = match (&spec.end, next) {
             (Some(end), None) => self.state(end, &format!("{name}.end"), flatness)?,
-            (None, Some(arc)) => arc
-                .arc(&format!("segment[{}].arc", k + 1))?
-                .flat_output(0.0),
+            (None, Some(path)) => path.state(0.0),
             (None, None) => return Err(field(name, "needs a [segment.end]")),
             (Some(_), Some(_)) => {
                 return Err(field(
                     format!("{name}.end"),
-                    "must be omitted before an arc: the segment ends in the arc's first state",
+                    "must be omitted before an arc or a line: the segment ends in its first state",
                 ));
             }
         };
@@ -487,9 +591,8 @@ impl Plan {
                     };
                     (part, Some(report))
                 }
-                PlanPart::Arc(arc) => {
-                    let pieces = arc.pieces(ARC_MAX_SWEEP);
-                    let part = Trajectory::new(t0, pieces, Some(self.initial_body_z), "")
+                PlanPart::Given(path) => {
+                    let part = Trajectory::new(t0, path.pieces(), Some(self.initial_body_z), "")
                         .map_err(|e| in_segment(k, e.into()))?;
                     (part, None)
                 }

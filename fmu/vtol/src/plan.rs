@@ -51,7 +51,7 @@ pub fn table(plan: &Plan, solution: &PlanSolution, wall: f64) -> String {
                 "{:>10}  {:>11}  {:.4e}  {:?}",
                 r.iterations, r.evaluations, r.cost, r.termination
             ),
-            None => format!("{:>10}  {:>11}  {:>10}  arc (given)", "-", "-", "-"),
+            None => format!("{:>10}  {:>11}  {:>10}  given", "-", "-", "-"),
         };
         let _ = writeln!(
             s,
