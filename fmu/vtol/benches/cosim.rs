@@ -1,7 +1,8 @@
 //! `cosim/mpc_loop` and `cosim/mpc_level_18ms`: the closed loop of Lu et al. §7–8
 //! (tailsitter_mpc.ssd, 8 FMUs, 242 connections, 1 ms step), the whole scenario
 //! `mpc_loop_ideal.toml` (11.8 s) and `mpc_level_18ms_ideal.toml` (35.6 s), timed the same way;
-//! realtime factor = simulated time / reported time.
+//! realtime factor = simulated time / reported time. `cosim/aerobatic_loop`: the optimized Loop
+//! of Lu §8.4 (`aerobatic_loop_ideal.toml`, 17.3 s, MPC position weight 900), the same way.
 //!
 //! `cosim/annular_straight_line` and `cosim/annular_circle`: the annular-wing closed loop of Gill &
 //! D'Andrea §3 (annular_wing.ssd, 9 FMUs, 1 ms step), the whole sec. 5 straight line (14 s) and
@@ -86,6 +87,7 @@ fn bench_scenario(c: &mut Criterion, id: &str, file: &str) {
 
 fn closed_loop(c: &mut Criterion) {
     bench_scenario(c, "mpc_loop", "mpc_loop_ideal.toml");
+    bench_scenario(c, "aerobatic_loop", "aerobatic_loop_ideal.toml");
     bench_scenario(c, "mpc_level_18ms", "mpc_level_18ms_ideal.toml");
     bench_scenario(
         c,
