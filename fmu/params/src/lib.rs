@@ -169,7 +169,7 @@ pub mod trajectory {
 
     /// examples/trajectories/, shipped in every unit that plays a trajectory (the hand-built
     /// catalog, then the optimized plans of examples/plans/).
-    pub const SHIPPED: [(&str, &str); 30] = [
+    pub const SHIPPED: [(&str, &str); 31] = [
         (
             "transition_18ms.json",
             include_str!("../../../examples/trajectories/transition_18ms.json"),
@@ -245,6 +245,10 @@ pub mod trajectory {
         (
             "aerobatic_loop.json",
             include_str!("../../../examples/trajectories/aerobatic_loop.json"),
+        ),
+        (
+            "aerobatic_cuban_eight.json",
+            include_str!("../../../examples/trajectories/aerobatic_cuban_eight.json"),
         ),
         (
             "aerobatic_vertical_eight.json",
