@@ -344,6 +344,9 @@ pub struct PlanSegment {
     pub pieces: usize,
     /// The L-BFGS report of a problem (48); `None` for a given path.
     pub solve: Option<SegmentReport>,
+    /// The flatness memory it was solved (a given path: flown) from, so that one problem can
+    /// be solved again on its own, as the benchmark does.
+    pub memory: Memory,
     /// The 1 ms check.
     pub extremes: Extremes,
 }
@@ -566,7 +569,8 @@ impl Plan {
         let mut t0 = 0.0;
         let (mut parts, mut segments) = (vec![], vec![]);
         for (k, part) in self.segments(flatness)?.into_iter().enumerate() {
-            let (trajectory, solve) = match part {
+            let solved_from = memory;
+            let (trajectory, solve, solved_from) = match part {
                 PlanPart::Problem(mut segment, fixed_start) => {
                     if let Some(t) = fixed_start
                         && (t - t0).abs() > 1e-9 * t.abs().max(1.0)
@@ -584,17 +588,17 @@ impl Plan {
                         .map_err(|e| in_segment(k, e))?;
                     // From hover the flight starts with the memory the flatness unit takes
                     // from the whole result; check (and go on) with that one.
-                    memory = if k == 0 && segment.start.velocity.norm() == 0.0 {
+                    memory = if from_hover(k, &segment) {
                         flatness.start_memory(&part, &wind)
                     } else {
                         segment.memory
                     };
-                    (part, Some(report))
+                    (part, Some(report), segment.memory)
                 }
                 PlanPart::Given(path) => {
                     let part = Trajectory::new(t0, path.pieces(), Some(self.initial_body_z), "")
                         .map_err(|e| in_segment(k, e.into()))?;
-                    (part, None)
+                    (part, None, solved_from)
                 }
             };
             let extremes = check(&trajectory, flatness, &wind, &mut memory, &self.bounds)
@@ -605,6 +609,7 @@ impl Plan {
                 pieces: trajectory.pieces.len(),
                 solve,
                 extremes,
+                memory: solved_from,
             });
             parts.push(trajectory);
         }
@@ -627,7 +632,7 @@ impl Plan {
         t0: f64,
     ) -> Result<(Trajectory, SegmentReport), TrajoptError> {
         let z = Vector3::from(self.initial_body_z).normalize();
-        if k == 0 && segment.start.velocity.norm() == 0.0 {
+        if from_hover(k, segment) {
             solve_from_hover(segment, flatness, options, self, &z)
         } else {
             solve_segment(
@@ -640,6 +645,12 @@ impl Plan {
             )
         }
     }
+}
+
+/// Whether `segment` (the `k`-th) is the first and starts at rest, where the flight's memory
+/// depends on the result ([`solve_from_hover`]).
+fn from_hover(k: usize, segment: &Segment) -> bool {
+    k == 0 && segment.start.velocity.norm() == 0.0
 }
 
 /// A first segment from hover: the flatness unit starts the flight with the `z_b^fix` of
