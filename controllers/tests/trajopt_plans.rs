@@ -112,7 +112,7 @@ fn loiter_plans_fly_their_circle_as_given() {
 fn a_line_is_flown_as_given() {
     let text = format!(
         "{}{LINE}[[segment]]\n[segment.end]\nposition = [46.0, 0.0, -50.0]\n",
-        GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", "")
+        open_ended()
     );
     let plan = Plan::from_toml(&text).unwrap();
     let solution = plan.solve(&Flatness::honghu(), &solver_options()).unwrap();
@@ -184,8 +184,14 @@ velocity = [8.0, 0.0, 0.0]
 duration = 2.0
 "#;
 
+/// GOOD whose only segment has no end, to be followed by an arc or a line.
+fn open_ended() -> String {
+    GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", "")
+}
+
 #[test]
 fn bad_plans_name_the_field() {
+    let open = open_ended();
     let cases = [
         (GOOD.replace("[6.0, 16.0]", "[16.0, 6.0]"), "bounds.thrust_accel"),
         (GOOD.replace("3.49", "nan"), "bounds.angular_velocity_max"),
@@ -202,10 +208,10 @@ fn bad_plans_name_the_field() {
         (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), "segment"),
         (format!("{GOOD}{ARC}"), "segment[0].end"),
         (GOOD.replace("[[segment]]\n[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ARC), "segment[0]: a plan starts with a problem"),
-        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("radius = 50.0", "radius = -50.0")), "segment[1].arc"),
-        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), ARC.replace("[[segment]]\n", "[[segment]]\nfree_points = 3\n")), "segment[1]"),
-        (format!("{}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), LINE.replace("duration = 2.0", "duration = -2.0")), "segment[1].line"),
-        (format!("{}{ARC}{}", GOOD.replace("[segment.end]\nposition = [20.0, 0.0, -50.0]\n", ""), LINE.replace("[[segment]]\n", "")), "segment[1]: give either"),
+        (format!("{}{}", open, ARC.replace("radius = 50.0", "radius = -50.0")), "segment[1].arc"),
+        (format!("{}{}", open, ARC.replace("[[segment]]\n", "[[segment]]\nfree_points = 3\n")), "segment[1]"),
+        (format!("{}{}", open, LINE.replace("duration = 2.0", "duration = -2.0")), "segment[1].line"),
+        (format!("{}{ARC}{}", open, LINE.replace("[[segment]]\n", "")), "segment[1]: give either"),
     ];
     for (text, field) in cases {
         let e = error_of(&text);
