@@ -103,10 +103,13 @@ fn closed_loop_ideal_scenarios_track_within_3_cm() {
 
 /// Tail-sitter closed loop (Lu et al. §7–8), profile "nominal" (model mismatch, DC motors
 /// driving the propellers in axial flow, 400 Hz, 3 m/s wind with turbulence outdoors, sensor
-/// noise): position RMS no worse than the paper's real-flight figure and sideslip RMS <= 3 deg.
-/// At 18 m/s the linear thrust map's error in forward flow (README, known limits) keeps the
-/// level flight and the loiter above the paper's 0.13 m and 0.26 m; they are held to Fig. 16's
-/// bound of 0.5 m below, and the windows' sideslip is not yet within 3 deg.
+/// noise, the surrogate wind estimated from the pitot): position RMS no worse than the paper's
+/// real-flight figure, and in the loiters sideslip RMS <= 3 deg once the wind estimate has
+/// converged (half a turn of headings). A straight level flight leaves the crosswind
+/// unobserved by a pitot on the nose, so its sideslip is not held to 3 deg (README, known
+/// limits). At 18 m/s the linear thrust map's error in forward flow keeps the level flight and
+/// the loiter above the paper's 0.13 m and 0.26 m; they are held to Fig. 16's bound of 0.5 m
+/// below, and the windows' sideslip is not yet within 3 deg.
 #[test]
 fn closed_loop_nominal_scenarios_are_no_worse_than_the_paper() {
     for scenario in [
@@ -119,8 +122,10 @@ fn closed_loop_nominal_scenarios_are_no_worse_than_the_paper() {
             rms <= 0.5,
             "{scenario}: position RMS {rms:.3} m, Fig. 16 bound 0.5 m"
         );
-        let beta = s.sideslip_rms_deg.unwrap();
-        assert!(beta <= 3.0, "{scenario}: sideslip RMS {beta:.2} deg");
+        if scenario.contains("loiter") {
+            let beta = s.sideslip_rms_converged_deg.unwrap();
+            assert!(beta <= 3.0, "{scenario}: sideslip RMS {beta:.2} deg");
+        }
     }
     for scenario in [
         "mpc_level_5ms_nominal.toml",
@@ -137,8 +142,15 @@ fn closed_loop_nominal_scenarios_are_no_worse_than_the_paper() {
             rms <= paper,
             "{scenario}: position RMS {rms:.3} m, paper {paper} m"
         );
-        let beta = s.sideslip_rms_deg.unwrap();
-        assert!(beta <= 3.0, "{scenario}: sideslip RMS {beta:.2} deg");
+        if scenario.contains("loiter") {
+            let beta = s.sideslip_rms_converged_deg.unwrap();
+            assert!(beta <= 3.0, "{scenario}: sideslip RMS {beta:.2} deg");
+            let wind = s.wind_estimate_error_rms_mps.unwrap();
+            assert!(
+                wind <= 0.5,
+                "{scenario}: wind estimate error {wind:.2} m/s RMS"
+            );
+        }
     }
     // Windows (indoor, no wind): position within Lu Tab. 2.
     for scenario in [
@@ -181,20 +193,30 @@ fn optimized_flights_meet_the_paper_where_they_do() {
     }
 }
 
-/// Lu et al. Fig. 21: compensating the wind (w̄ = w in flatness and MPC) measurably reduces
-/// sideslip and attitude error against w̄ = 0, in the same 3 m/s wind.
+/// Lu et al. Fig. 21: compensating the estimated wind (w̄ = the estimate in flatness and
+/// MPC) cuts the sideslip by at least 5× against w̄ = 0 once the estimate has converged, and
+/// reduces the attitude and position errors, in the same 3 m/s wind.
 #[test]
 fn wind_compensation_reduces_sideslip_and_attitude_error() {
     let with = fly("mpc_loiter_12ms_nominal.toml");
     let without = fly("mpc_loiter_12ms_nominal_no_wind_compensation.toml");
     let (b1, b0) = (
-        with.sideslip_rms_deg.unwrap(),
-        without.sideslip_rms_deg.unwrap(),
+        with.sideslip_rms_converged_deg.unwrap(),
+        without.sideslip_rms_converged_deg.unwrap(),
     );
     assert!(
-        b1 < 0.5 * b0,
+        b1 < 0.2 * b0,
         "sideslip RMS {b1:.2} deg with, {b0:.2} deg without"
     );
+    // The filter estimates in both flights; only the first compensates.
+    for s in [&with, &without] {
+        let e = s.wind_estimate_error_rms_mps.unwrap();
+        assert!(
+            e <= 0.5,
+            "{}: wind estimate error {e:.2} m/s RMS",
+            s.scenario
+        );
+    }
     let (a1, a0) = (
         with.attitude_rms_deg.unwrap(),
         without.attitude_rms_deg.unwrap(),
@@ -380,8 +402,11 @@ fn report_flies_every_scenario_and_tabulates_them() {
         "the diverged loiter must not pass"
     );
     let md = std::fs::read_to_string(out.path().join("report.md")).unwrap();
+    // The scenario table, before the sections that follow it.
+    let table = md.split("\n## ").next().unwrap();
     assert_eq!(
-        md.lines()
+        table
+            .lines()
             .filter(|l| l.starts_with("| ") && !l.starts_with("| scenario"))
             .count(),
         n

@@ -10,3 +10,4 @@ pub mod mpc;
 pub mod rate;
 pub mod trajectory;
 pub mod trajopt;
+pub mod wind_estimation;

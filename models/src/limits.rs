@@ -135,6 +135,33 @@ pub fn check(value: f64, range: &Range, unit: &str) -> Result<(), String> {
     }
 }
 
+/// A parameter outside its range: the field, the value and why. The error type of the models
+/// written since the per-model ones, which it is meant to replace.
+#[derive(Clone, Debug, PartialEq, thiserror::Error)]
+#[error("invalid parameter `{field}` = {value}: {reason}")]
+pub struct ParameterError {
+    /// The parameter's name, as the model (and its FMU variable) spells it.
+    pub field: &'static str,
+    /// The value given.
+    pub value: String,
+    /// Why it was refused.
+    pub reason: String,
+}
+
+/// [`check`] for a named field.
+pub fn check_field(
+    field: &'static str,
+    value: f64,
+    range: &Range,
+    unit: &str,
+) -> Result<(), ParameterError> {
+    check(value, range, unit).map_err(|reason| ParameterError {
+        field,
+        value: value.to_string(),
+        reason,
+    })
+}
+
 /// A bound as people write it: 0.001 and 1000, but 1e-9 and 1e7.
 fn show(x: f64) -> String {
     if x == 0.0 || (1e-3..1e6).contains(&x.abs()) {

@@ -17,6 +17,14 @@
 //!
 //! Attitude noise is a small body-frame rotation, `q_meas = q ⊗ Exp(n)`, `n ~ N(0, σ² I)`
 //! (rotation vector, rad): the error an estimator reports about its own body axes.
+//!
+//! The airspeed sensor is a pitot on the nose (Hong Hu carries "a uniaxial airspeed sensor",
+//! Lu et al. 2023 §8.1): it reads the airspeed along the body x axis, `x_bᵀ (v − w)` with `w`
+//! the wind at the vehicle, plus a constant bias and its own noise. The reading is signed: a
+//! real pitot senses the dynamic pressure, which is the same for flow from the nose and has no
+//! meaning for flow from behind, where a user should not trust it. Its noise is the 13th draw
+//! of the sample's generator, after the twelve of the state, so the state's noise is the same
+//! with or without it.
 
 use nalgebra::{UnitQuaternion, Vector3};
 use rand::Rng;
@@ -58,6 +66,12 @@ pub struct SensorParams {
     /// Correlation time τ of the noise, s; 0 = white.
     #[serde(default)]
     pub correlation_time: f64,
+    /// Airspeed (pitot) noise σ, m/s.
+    #[serde(default)]
+    pub airspeed_std: f64,
+    /// Constant bias of the airspeed reading, m/s.
+    #[serde(default)]
+    pub airspeed_bias: f64,
 }
 
 impl Default for SensorParams {
@@ -70,15 +84,20 @@ impl Default for SensorParams {
             angular_velocity_std: 0.0,
             seed: 1,
             correlation_time: 0.0,
+            airspeed_std: 0.0,
+            airspeed_bias: 0.0,
         }
     }
 }
 
 impl SensorParams {
-    /// The "nominal" profile (ARCHITECTURE.md §10): 2 cm, 5 cm/s, 0.5°, and 0.5 °/s on the body
-    /// rates. The rate σ is our choice: an MPU-class gyro (noise density ≈ 0.01 °/s/√Hz, the PX4
+    /// The "nominal" profile (ARCHITECTURE.md §10): 2 cm, 5 cm/s, 0.5°, 0.5 °/s on the body
+    /// rates and 0.2 m/s on the airspeed. The rate σ is our choice: an MPU-class gyro (noise density ≈ 0.01 °/s/√Hz, the PX4
     /// Mini's class of IMU) gives ≈ 0.1 °/s RMS over a 100 Hz band; ×5 for propeller vibration left
-    /// after filtering (Lu et al. §8.1 had to add notch filters for it).
+    /// after filtering (Lu et al. §8.1 had to add notch filters for it). The airspeed σ is an
+    /// estimate too: a digital differential-pressure sensor of the MS4525DO class (PX4's
+    /// usual airspeed sensor) resolves ≈ 1 Pa, 0.1 m/s at 10 m/s; ×2 for the probe's
+    /// installation and the propeller wash over the nose.
     pub fn nominal(seed: u64) -> Self {
         Self {
             position_std: 0.02,
@@ -87,6 +106,8 @@ impl SensorParams {
             angular_velocity_std: 0.5 * DEG,
             seed,
             correlation_time: 0.0,
+            airspeed_std: 0.2,
+            airspeed_bias: 0.0,
         }
     }
 
@@ -109,6 +130,8 @@ impl SensorParams {
                 &limits::FILTER_TIME_CONSTANT,
                 "s",
             ),
+            ("airspeed_std", self.airspeed_std, &limits::NOISE_STD, "m/s"),
+            ("airspeed_bias", self.airspeed_bias, &limits::WIND, "m/s"),
         ] {
             limits::check(v, range, unit).map_err(|reason| SensorError::InvalidParameter {
                 field,
@@ -137,10 +160,13 @@ fn sample_rng(seed: u64, k: u64) -> Pcg64 {
     Pcg64::new(((hi as u128) << 64) | lo as u128, 0x5851_F42D_4C95_7F2D)
 }
 
-/// Twelve standard normals by Box–Muller (rand 0.9 has no normal distribution without
-/// `rand_distr`); `1 − U` keeps the logarithm's argument in (0, 1].
-fn normals(rng: &mut Pcg64) -> [f64; 12] {
-    let mut z = [0.0; 12];
+/// Draws per sample: twelve for the state, one for the airspeed and its Box–Muller partner.
+const DRAWS: usize = 14;
+
+/// Standard normals by Box–Muller (rand 0.9 has no normal distribution without `rand_distr`);
+/// `1 − U` keeps the logarithm's argument in (0, 1].
+fn normals(rng: &mut Pcg64) -> [f64; DRAWS] {
+    let mut z = [0.0; DRAWS];
     for pair in z.chunks_exact_mut(2) {
         let u1 = 1.0 - rng.random::<f64>();
         let u2: f64 = rng.random();
@@ -168,8 +194,35 @@ pub fn measure(params: &SensorParams, k: u64, truth: &RigidBodyState) -> Measure
     apply(params, &normals(&mut sample_rng(params.seed, k)), truth)
 }
 
+/// The pitot reading at sample `k` with white noise, in the wind `wind` (world NED, m/s):
+/// `x_bᵀ (v − w)` + bias + noise.
+pub fn measure_airspeed(
+    params: &SensorParams,
+    k: u64,
+    truth: &RigidBodyState,
+    wind: &Vector3<f64>,
+) -> f64 {
+    pitot(
+        params,
+        &normals(&mut sample_rng(params.seed, k)),
+        truth,
+        wind,
+    )
+}
+
+/// `x_bᵀ (v − w)` plus the bias and `σ z₁₂`.
+fn pitot(
+    params: &SensorParams,
+    z: &[f64; DRAWS],
+    truth: &RigidBodyState,
+    wind: &Vector3<f64>,
+) -> f64 {
+    let axial = (truth.attitude.inverse() * (truth.velocity - wind)).x;
+    axial + params.airspeed_bias + params.airspeed_std * z[12]
+}
+
 /// `truth` plus the standard-normal noise `z` scaled by the σ of each channel.
-fn apply(params: &SensorParams, z: &[f64; 12], truth: &RigidBodyState) -> Measured {
+fn apply(params: &SensorParams, z: &[f64; DRAWS], truth: &RigidBodyState) -> Measured {
     let attitude = if params.attitude_std == 0.0 {
         truth.attitude
     } else {
@@ -197,7 +250,7 @@ pub struct Sensor {
     /// a = exp(−T/τ) (0 when white).
     decay: f64,
     /// η of the last sample, standard normal per channel; `None` before the first.
-    eta: Option<[f64; 12]>,
+    eta: Option<[f64; DRAWS]>,
 }
 
 impl Sensor {
@@ -226,6 +279,17 @@ impl Sensor {
     /// The measurement at sample `k` (samples in increasing order). White noise equals
     /// [`measure`] exactly.
     pub fn measure(&mut self, k: u64, truth: &RigidBodyState) -> Measured {
+        self.measure_with_airspeed(k, truth, &Vector3::zeros()).0
+    }
+
+    /// The measurement at sample `k` and the pitot reading in the wind `wind`. White noise
+    /// equals [`measure`] and [`measure_airspeed`] exactly.
+    pub fn measure_with_airspeed(
+        &mut self,
+        k: u64,
+        truth: &RigidBodyState,
+        wind: &Vector3<f64>,
+    ) -> (Measured, f64) {
         let z = normals(&mut sample_rng(self.params.seed, k));
         let a = self.decay;
         let eta = match self.eta {
@@ -236,7 +300,10 @@ impl Sensor {
             _ => z,
         };
         self.eta = Some(eta);
-        apply(&self.params, &eta, truth)
+        (
+            apply(&self.params, &eta, truth),
+            pitot(&self.params, &eta, truth, wind),
+        )
     }
 }
 

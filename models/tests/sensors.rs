@@ -229,3 +229,73 @@ fn correlated_noise_has_the_requested_sigma_and_correlation_time() {
     );
     assert!(Sensor::new(p, 0.0).is_err());
 }
+
+#[test]
+fn pitot_reads_the_airspeed_along_the_nose() {
+    let x = truth();
+    let wind = Vector3::new(-2.0, 3.0, 0.5);
+    let x_b = x.attitude * Vector3::x();
+    let exact = x_b.dot(&(x.velocity - wind));
+    let mut p = SensorParams::default();
+    let clean = vtol_models::sensors::measure_airspeed(&p, 5, &x, &wind);
+    assert!((clean - exact).abs() < 1e-12, "{clean} vs {exact}");
+    p.airspeed_bias = 0.7;
+    let biased = vtol_models::sensors::measure_airspeed(&p, 5, &x, &wind);
+    assert!((biased - exact - 0.7).abs() < 1e-12);
+    // Noise of the requested σ, and the state's noise is the same with or without it.
+    let noisy = SensorParams {
+        airspeed_std: 0.2,
+        ..SensorParams::nominal(9)
+    };
+    let quiet = SensorParams {
+        airspeed_std: 0.0,
+        ..noisy
+    };
+    let n = 20_000;
+    let (mean, std) = stats(n, |k| {
+        let e = vtol_models::sensors::measure_airspeed(&noisy, k, &x, &wind) - exact;
+        Vector3::new(e, 0.0, 0.0)
+    });
+    assert!(
+        mean.x.abs() < 4.0 * 0.2 / (n as f64).sqrt(),
+        "mean {}",
+        mean.x
+    );
+    assert!((std.x - 0.2).abs() < 0.01, "std {}", std.x);
+    for k in [0, 1, 999] {
+        assert_eq!(measure(&noisy, k, &x), measure(&quiet, k, &x));
+    }
+    // The stepped sensor agrees with the stateless functions when white.
+    let mut sensor = Sensor::new(noisy, 0.001).unwrap();
+    let (m, a) = sensor.measure_with_airspeed(42, &x, &wind);
+    assert_eq!(m, measure(&noisy, 42, &x));
+    assert_eq!(
+        a,
+        vtol_models::sensors::measure_airspeed(&noisy, 42, &x, &wind)
+    );
+}
+
+#[test]
+fn bad_airspeed_noise_is_refused_by_name() {
+    for (p, field) in [
+        (
+            SensorParams {
+                airspeed_std: -0.1,
+                ..SensorParams::default()
+            },
+            "airspeed_std",
+        ),
+        (
+            SensorParams {
+                airspeed_bias: f64::NAN,
+                ..SensorParams::default()
+            },
+            "airspeed_bias",
+        ),
+    ] {
+        match p.validate() {
+            Err(SensorError::InvalidParameter { field: f, .. }) => assert_eq!(f, field),
+            other => panic!("{field}: {other:?}"),
+        }
+    }
+}

@@ -520,6 +520,22 @@ fn unit_base(u: &str) -> Option<(XBaseUnit, &'static [(&'static str, f64)])> {
             },
             &[],
         ),
+        "m2/s2" => (
+            XBaseUnit {
+                m: Some(2),
+                s: Some(-2),
+                ..b
+            },
+            &[],
+        ),
+        "m2/s3" => (
+            XBaseUnit {
+                m: Some(2),
+                s: Some(-3),
+                ..b
+            },
+            &[],
+        ),
         "kg/m3" => (
             XBaseUnit {
                 kg: Some(1),

@@ -283,6 +283,7 @@ pub fn markdown(summaries: &[Summary], options: ReportOptions) -> String {
             r.realtime_factor,
         ));
     }
+    s.push_str(&wind_estimation_table(summaries));
     let failed: Vec<&str> = summaries
         .iter()
         .filter(|r| !r.completed)
@@ -290,6 +291,51 @@ pub fn markdown(summaries: &[Summary], options: ReportOptions) -> String {
         .collect();
     if !failed.is_empty() {
         s.push_str(&format!("\nNot completed: {}.\n", failed.join(", ")));
+    }
+    s
+}
+
+/// Whether the run compensated its wind estimate: false when a `*.compensate` start value is
+/// false.
+fn compensated(r: &Summary) -> bool {
+    !r.start_values
+        .iter()
+        .any(|(k, v)| k.ends_with(".compensate") && *v == serde_json::Value::Bool(false))
+}
+
+/// The wind-estimation table: every run not of the ideal profile (which has no wind) whose
+/// estimator converged (a half turn of headings while it updated;
+/// `summary::wind_estimator_converged_row`). Empty when none did.
+fn wind_estimation_table(summaries: &[Summary]) -> String {
+    let rows: Vec<&Summary> = summaries
+        .iter()
+        .filter(|r| {
+            r.wind_estimate_error_rms_mps.is_some() && r.profile.as_deref() != Some("ideal")
+        })
+        .collect();
+    if rows.is_empty() {
+        return String::new();
+    }
+    let mut s = String::from(
+        "\n## Wind estimation\n\nThe runs whose `wind_estimator` saw half a turn of headings \
+         while it updated (a pitot on the nose observes only the wind along the nose, so a \
+         straight flight leaves the crosswind unobserved). From that row on: the RMS of the \
+         horizontal error between the estimate and the true wind at the vehicle (turbulence \
+         included), and the sideslip RMS (airspeed ≥ 5 m/s), next to the whole flight's. \
+         Compensated: `w̄` is the estimate; not: `w̄ = 0` while the filter keeps estimating \
+         (the two halves of Lu et al. Fig. 21).\n\n\
+         | scenario | w̄ compensated | estimate error RMS (m/s) | sideslip RMS, converged (°) | \
+         sideslip RMS, whole flight (°) |\n|---|---|---|---|---|\n",
+    );
+    for r in rows {
+        s.push_str(&format!(
+            "| {} | {} | {} | {} | {} |\n",
+            r.scenario,
+            if compensated(r) { "yes" } else { "no" },
+            cell(r.wind_estimate_error_rms_mps, 1.0, 3),
+            cell(r.sideslip_rms_converged_deg, 1.0, 2),
+            cell(r.sideslip_rms_deg, 1.0, 2),
+        ));
     }
     s
 }

@@ -292,6 +292,10 @@ fn measure(
         summary.altitude_error_max_m = m.altitude_error_max_m;
         summary.sideslip_rms_deg = summary::sideslip_rms_deg(rec);
     }
+    if let Some(v) = vehicle {
+        summary.wind_estimate_error_rms_mps = summary::wind_estimate_error_rms(rec, v);
+        summary.sideslip_rms_converged_deg = summary::sideslip_rms_converged_deg(rec, v);
+    }
     if let Some(v) = vehicle
         && !rec.is_empty()
     {
@@ -357,6 +361,8 @@ fn base_summary(name: &str, scenario: Option<&Scenario>, system: &Path) -> Summa
         attitude_rms_deg: None,
         sideslip_rms_deg: None,
         altitude_error_max_m: None,
+        wind_estimate_error_rms_mps: None,
+        sideslip_rms_converged_deg: None,
         target_position_rms_m: scenario.and_then(|s| s.target_position_rms_m),
         // A run that never flew has not met its target.
         target_met: summary::targets_met(

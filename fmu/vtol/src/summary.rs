@@ -42,6 +42,13 @@ pub struct Summary {
     pub attitude_rms_deg: Option<f64>,
     pub sideslip_rms_deg: Option<f64>,
     pub altitude_error_max_m: Option<f64>,
+    /// RMS of the horizontal wind-estimate error once the estimator has converged
+    /// ([`wind_estimate_error_rms`]); absent without a wind estimator.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub wind_estimate_error_rms_mps: Option<f64>,
+    /// Sideslip RMS over the same rows ([`sideslip_rms_converged_deg`]).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sideslip_rms_converged_deg: Option<f64>,
     /// The position RMS the scenario file states as its target (null without one).
     pub target_position_rms_m: Option<f64>,
     /// Whether the run reached its stop time with `position_rms_m` within the target and,
@@ -283,6 +290,11 @@ pub const SIDESLIP_MIN_AIRSPEED: f64 = 5.0;
 /// component's `airspeed` is at least [`SIDESLIP_MIN_AIRSPEED`] (all rows if it has none);
 /// `None` if no row qualifies.
 pub fn sideslip_rms_deg(rec: &Recording) -> Option<f64> {
+    sideslip_rms_from(rec, 0)
+}
+
+/// [`sideslip_rms_deg`] over the rows from `from` on.
+fn sideslip_rms_from(rec: &Recording, from: usize) -> Option<f64> {
     if rec.is_empty() {
         return None;
     }
@@ -293,7 +305,7 @@ pub fn sideslip_rms_deg(rec: &Recording) -> Option<f64> {
         .column_index(&format!("{component}.airspeed"))
         .map(|a| rec.column_at(a));
     let (mut s2, mut n) = (0.0, 0usize);
-    for (i, b) in beta.iter().enumerate() {
+    for (i, b) in beta.iter().enumerate().skip(from) {
         if airspeed
             .as_ref()
             .is_none_or(|v| v[i] >= SIDESLIP_MIN_AIRSPEED)
@@ -303,6 +315,79 @@ pub fn sideslip_rms_deg(rec: &Recording) -> Option<f64> {
         }
     }
     (n > 0).then(|| (s2 / n as f64).sqrt().to_degrees())
+}
+
+/// The wind estimator of the recording: the first component that outputs both
+/// `wind_estimate[1]` and `updating`.
+fn wind_estimator_component(rec: &Recording) -> Option<&str> {
+    rec.names().iter().find_map(|n| {
+        let c = n.strip_suffix(".wind_estimate[1]")?;
+        rec.column_index(&format!("{c}.updating")).map(|_| c)
+    })
+}
+
+/// The row from which the wind estimator counts as converged: the heading of `vehicle`'s
+/// velocity has swept a half turn over the rows where the estimator updates. A constant-wind filter
+/// on a pitot along the nose sees only the wind along the nose, so it has observed both
+/// horizontal axes once the nose has pointed along a half circle. (The loiters fly one turn; a
+/// full turn would leave only the exit transition.) `None` without an estimator or a half turn.
+pub fn wind_estimator_converged_row(rec: &Recording, vehicle: &str) -> Option<usize> {
+    let estimator = wind_estimator_component(rec)?;
+    let updating = rec.column(&format!("{estimator}.updating"))?;
+    let v_n = rec.column(&format!("{vehicle}.velocity[1]"))?;
+    let v_e = rec.column(&format!("{vehicle}.velocity[2]"))?;
+    // Only rows that update count: in hover the heading of a near-zero velocity is noise.
+    let rows: Vec<usize> = (0..rec.len()).filter(|&i| updating[i] != 0.0).collect();
+    let v_n: Vec<f64> = rows.iter().map(|&i| v_n[i]).collect();
+    let v_e: Vec<f64> = rows.iter().map(|&i| v_e[i]).collect();
+    Some(rows[half_turn_end(&v_n, &v_e)?])
+}
+
+/// RMS of the horizontal wind-estimate error `‖(ŵ − w)_NE‖`, m/s, from the
+/// [converged row](wind_estimator_converged_row) on. `ŵ` is the estimator's `wind_estimate`,
+/// `w` the first `*.wind` output (the true wind at the vehicle, turbulence included).
+pub fn wind_estimate_error_rms(rec: &Recording, vehicle: &str) -> Option<f64> {
+    let from = wind_estimator_converged_row(rec, vehicle)?;
+    let estimator = wind_estimator_component(rec)?;
+    let wind = rec
+        .names()
+        .iter()
+        .find_map(|n| n.strip_suffix(".wind[1]"))?;
+    let col = |name: String| rec.column(&name);
+    let est_n = col(format!("{estimator}.wind_estimate[1]"))?;
+    let est_e = col(format!("{estimator}.wind_estimate[2]"))?;
+    let w_n = col(format!("{wind}.wind[1]"))?;
+    let w_e = col(format!("{wind}.wind[2]"))?;
+    let n = rec.len() - from;
+    let s2: f64 = (from..rec.len())
+        .map(|i| (est_n[i] - w_n[i]).powi(2) + (est_e[i] - w_e[i]).powi(2))
+        .sum();
+    (n > 0).then(|| (s2 / n as f64).sqrt())
+}
+
+/// [`sideslip_rms_deg`] from the [converged row](wind_estimator_converged_row) on: the
+/// comparison of Lu Fig. 21, which flies `w̄ = 0` and `w̄ = ŵ` on an estimate that has
+/// converged.
+pub fn sideslip_rms_converged_deg(rec: &Recording, vehicle: &str) -> Option<f64> {
+    sideslip_rms_from(rec, wind_estimator_converged_row(rec, vehicle)?)
+}
+
+/// The first index at which the heading of the horizontal velocity (north, east) has swept a
+/// half turn, in either direction, from the first sample.
+fn half_turn_end(v_n: &[f64], v_e: &[f64]) -> Option<usize> {
+    let mut swept = 0.0_f64;
+    let mut last = v_e.first()?.atan2(*v_n.first()?);
+    for (i, (n, e)) in v_n.iter().zip(v_e).enumerate().skip(1) {
+        let heading = e.atan2(*n);
+        let d = heading - last;
+        // The change in (−π, π]: rows are far closer than half a turn apart.
+        swept += d - std::f64::consts::TAU * (d / std::f64::consts::TAU).round();
+        last = heading;
+        if swept.abs() >= std::f64::consts::PI {
+            return Some(i);
+        }
+    }
+    None
 }
 
 /// A reference from the recording's own first row: initial velocity and attitude held.

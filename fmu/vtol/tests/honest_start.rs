@@ -14,7 +14,7 @@ use vtol::scenario::{Scenario, StartFrom};
 use vtol::value::Value;
 use vtol::{Options, Recording, System};
 
-const UNITS: [&str; 8] = [
+const UNITS: [&str; 9] = [
     "flatness",
     "mpc",
     "rate_controller",
@@ -23,6 +23,7 @@ const UNITS: [&str; 8] = [
     "tailsitter_aero",
     "wind",
     "sensors",
+    "wind_estimator",
 ];
 
 fn workspace() -> PathBuf {
@@ -397,7 +398,10 @@ fn initial_outputs_instantiate_the_source_and_what_drives_it() {
         ..Default::default()
     };
     let out = vtol::master::initial_outputs(&mpc, &options, &["flatness"]).unwrap();
-    assert!(out.keys().all(|k| k.starts_with("flatness.")));
+    // flatness reads the surrogate wind of wind_estimator, which the measured state drives:
+    // the loop is upstream, and before its first update the estimator gives w̄ = 0.
+    assert!(out.keys().any(|k| k.starts_with("wind_estimator.")));
+    assert_eq!(out["wind_estimator.surrogate_wind[2]"], 0.0);
     assert!((out["flatness.velocity_ref[1]"] - 15.0).abs() < 1e-9);
     assert_eq!(out["flatness.position_ref[3]"], -50.0);
     // In the feedforward system the dynamics are driven by the flatness unit and the air.

@@ -28,6 +28,8 @@ fn summary(name: &str, completed: bool, rms: Option<f64>, target: Option<f64>) -
         attitude_rms_deg: None,
         sideslip_rms_deg: None,
         altitude_error_max_m: None,
+        wind_estimate_error_rms_mps: None,
+        sideslip_rms_converged_deg: None,
         target_position_rms_m: target,
         target_met: target_met(completed, rms, target),
         paper_position_rms_m: None,
