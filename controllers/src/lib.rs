@@ -8,6 +8,7 @@ pub mod annular;
 pub mod flatness;
 pub mod mpc;
 pub mod rate;
+pub mod tailsitter;
 pub mod trajectory;
 pub mod trajopt;
 pub mod wind_estimation;
