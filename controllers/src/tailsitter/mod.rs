@@ -3,3 +3,4 @@
 //! thrust-acceleration commands) as the MPC does, so a system swaps one for the other.
 
 pub mod attitude;
+pub mod linear_transition;

@@ -487,6 +487,8 @@ fn unit_base(u: &str) -> Option<(XBaseUnit, &'static [(&'static str, f64)])> {
         "s" => (XBaseUnit { s: Some(1), ..b }, &[("ms", 1e3)]),
         "Hz" => (XBaseUnit { s: Some(-1), ..b }, &[]),
         "1/s" => (XBaseUnit { s: Some(-1), ..b }, &[]),
+        "1/s2" => (XBaseUnit { s: Some(-2), ..b }, &[]),
+        "1/s3" => (XBaseUnit { s: Some(-3), ..b }, &[]),
         "kg" => (XBaseUnit { kg: Some(1), ..b }, &[]),
         "m/s" => (
             XBaseUnit {
