@@ -27,6 +27,7 @@
 //! Scenario files are described in [`scenario`], the SSD subset in [`ssd`], the loop in
 //! [`master`], FMU file lookup in [`system`].
 
+pub mod compare;
 pub mod error;
 pub mod fmu;
 pub mod logging;

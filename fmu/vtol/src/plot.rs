@@ -346,6 +346,41 @@ pub fn plot(rec: &Recording, path: &Path, input: &PlotInput) -> Result<()> {
     draw(path, input.title, &figures, rec.time()).map_err(Error::Plot)
 }
 
+/// One panel of a comparison figure: lines (label, points (x, y)) on a shared x axis.
+pub struct ComparisonPanel {
+    pub title: String,
+    pub y_label: String,
+    pub lines: Vec<(String, Vec<(f64, f64)>)>,
+}
+
+/// Draw comparison panels (one line per flight, each flight in the same colour in every
+/// panel) into `path`; the x axis spans every point.
+pub fn comparison_plot(path: &Path, title: &str, panels: &[ComparisonPanel]) -> Result<()> {
+    ensure_font()?;
+    let figures: Vec<Figure> = panels
+        .iter()
+        .map(|p| {
+            let mut panel = Panel::new(p.title.clone(), &p.y_label);
+            for (i, (label, points)) in p.lines.iter().enumerate() {
+                panel.lines.push(Line {
+                    label: label.clone(),
+                    points: points.clone(),
+                    color: COLORS[i % COLORS.len()],
+                    style: Style::Flown,
+                });
+            }
+            Figure::Series(panel)
+        })
+        .collect();
+    let xs = panels
+        .iter()
+        .flat_map(|p| p.lines.iter().flat_map(|(_, pts)| pts.iter().map(|(x, _)| *x)))
+        .filter(|x| x.is_finite());
+    let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let span = if lo < hi { vec![lo, hi] } else { vec![] };
+    draw(path, title, &figures, &span).map_err(Error::Plot)
+}
+
 /// The tracking error `p − p_ref`: norm and components, RMS and maximum in the caption.
 fn error_panel(s: &Signals, reference: &Reference) -> Option<Panel> {
     let errors = summary::position_errors(s.rec, reference)?;

@@ -9,6 +9,7 @@
 use std::path::{Path, PathBuf};
 use std::time::Instant;
 
+use crate::compare;
 use crate::error::{Error, Result};
 use crate::recording::write_atomic;
 use crate::runner::{RunRequest, run};
@@ -89,6 +90,7 @@ pub fn report_with(
     std::fs::create_dir_all(out).map_err(|e| Error::io(out, e))?;
     let files = scenarios(scenario_dir)?;
     let mut outcome = Outcome::default();
+    let mut flown = Vec::new();
     for (i, file) in files.iter().enumerate() {
         let started = Instant::now();
         let (summary, error) = fly(file, out);
@@ -101,17 +103,34 @@ pub fn report_with(
             elapsed_s,
             error: error.as_deref(),
         });
+        if let Some(s) = summary.as_ref().filter(|s| s.comparison.is_some())
+            && let Some(series) = compare::altitude_error_series(file, &out.join(&s.scenario))
+        {
+            flown.push(compare::Flown {
+                summary: s.clone(),
+                altitude_error: series,
+            });
+        }
         outcome.summaries.extend(summary);
         if let Some(e) = error {
             outcome.errors.push((file.clone(), e));
         }
     }
+    let comparisons = compare::groups(flown);
+    for (name, flights) in &comparisons {
+        if let Err(e) = compare::draw(out, name, flights) {
+            outcome.errors.push((out.join(compare::figure_name(name)), e.to_string()));
+        }
+    }
+    // The committed report (without plot links) sits in examples/, its figures in results/.
+    let figure_dir = if options.plot_links { "" } else { "results/" };
+    let md = markdown(&outcome.summaries, options) + &compare::markdown(&comparisons, figure_dir);
     write_atomic(&out.join("report.json"), |w| {
         serde_json::to_writer_pretty(&mut *w, &outcome.summaries).map_err(std::io::Error::other)?;
         std::io::Write::write_all(w, b"\n")
     })?;
     write_atomic(&out.join("report.md"), |w| {
-        std::io::Write::write_all(w, markdown(&outcome.summaries, options).as_bytes())
+        std::io::Write::write_all(w, md.as_bytes())
     })?;
     Ok(outcome)
 }

@@ -238,6 +238,9 @@ pub fn run(request: &RunRequest) -> Result<RunReport> {
         reference = summary::initial_reference(rec, &r.component);
     }
     measure(&mut summary, rec, reference.as_ref(), vehicle.as_deref());
+    if let (Some(r), Some(s)) = (&reference, &scenario) {
+        summary.phases = summary::phase_results(rec, r, &s.phases);
+    }
     let started = std::time::Instant::now();
     let csv_error = rec.write_csv(&out_dir.join("results.csv")).err();
     log::info!("results.csv written in {:.1} ms", ms(started));
@@ -378,6 +381,8 @@ fn base_summary(name: &str, scenario: Option<&Scenario>, system: &Path) -> Summa
         paper_attitude_rms_deg: scenario.and_then(|s| s.paper_attitude_rms_deg),
         paper_source: scenario.and_then(|s| s.paper_source.clone()),
         final_position_m: None,
+        comparison: scenario.and_then(|s| s.comparison.clone()),
+        phases: Vec::new(),
         start_values: Vec::new(),
     }
 }

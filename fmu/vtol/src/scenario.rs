@@ -45,6 +45,16 @@
 //! [parameters]                    # start values, "component.variable" = number | bool | string
 //! "wind.mean_wind[1]" = 0.0
 //!
+//! comparison = "Lu Fig. 17"       # optional: `vtol report` tabulates and plots the phases of
+//!                                 # every scenario with the same comparison side by side
+//!
+//! [[phase]]                       # optional, repeatable: a stretch of the flight measured on
+//! name = "forward transition"     # its own (summary.json `phases`; needs [reference])
+//! from = 2.0                      # s
+//! to = 8.0                        # s
+//! paper_altitude_error_max_m = 0.41    # optional: the paper's figures for this phase
+//! paper_altitude_error_mean_m = 0.2
+//!
 //! [reference]                     # optional, enables the error metrics of summary.json
 //! kind = "trim"                   # "trim": p0 + v_trim·t at the trim attitude;
 //!                                 # "initial": p0 + v0·t at the initial attitude;
@@ -261,6 +271,21 @@ pub struct ReferenceSpec {
     pub source: Option<String>,
 }
 
+/// `[[phase]]`: a stretch of the flight measured on its own (altitude error against the
+/// reference), with the paper's figures for it.
+#[derive(Debug, Clone, PartialEq, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PhaseSpec {
+    pub name: String,
+    /// Start and end, s.
+    pub from: f64,
+    pub to: f64,
+    #[serde(default)]
+    pub paper_altitude_error_max_m: Option<f64>,
+    #[serde(default)]
+    pub paper_altitude_error_mean_m: Option<f64>,
+}
+
 /// A parsed scenario file.
 #[derive(Debug, Clone, PartialEq, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -306,6 +331,12 @@ pub struct Scenario {
     /// `summary.json`); needs a `[reference]`.
     #[serde(default)]
     pub target_position_rms_m: Option<f64>,
+    /// Scenarios with the same comparison are set side by side by `vtol report`.
+    #[serde(default)]
+    pub comparison: Option<String>,
+    /// The `[[phase]]` tables, measured on their own.
+    #[serde(default, rename = "phase")]
+    pub phases: Vec<PhaseSpec>,
     /// The file it was read from (not part of the TOML).
     #[serde(skip)]
     pub file: PathBuf,
@@ -400,6 +431,7 @@ impl Scenario {
         if let Some(st) = &s.start {
             check_start(st, s.trim.is_some()).map_err(err)?;
         }
+        check_phases(&s).map_err(err)?;
         if let Some(r) = &s.reference
             && r.kind == ReferenceKind::Recorded
             && r.source.is_none()
@@ -681,6 +713,36 @@ impl ReferenceState {
 }
 
 /// The checks of a `[start]` table that need no system: consistency with `[trim]` and finite
+/// Every phase named, with finite `from` < `to`, non-negative paper figures, and a
+/// `[reference]` to measure against.
+fn check_phases(s: &Scenario) -> std::result::Result<(), String> {
+    if !s.phases.is_empty() && s.reference.is_none() {
+        return Err("[[phase]] needs a [reference] to measure against".into());
+    }
+    for p in &s.phases {
+        if p.name.trim().is_empty() {
+            return Err("[[phase]] 'name' is empty".into());
+        }
+        if !(p.from.is_finite() && p.to.is_finite() && p.from < p.to) {
+            return Err(format!(
+                "[[phase]] '{}': 'from' = {} must be finite and before 'to' = {}",
+                p.name, p.from, p.to
+            ));
+        }
+        for (k, x) in [
+            ("paper_altitude_error_max_m", p.paper_altitude_error_max_m),
+            ("paper_altitude_error_mean_m", p.paper_altitude_error_mean_m),
+        ] {
+            if let Some(x) = x
+                && !x.is_finite()
+            {
+                return Err(format!("[[phase]] '{}': '{k}' = {x} is not finite", p.name));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// offsets.
 fn check_start(st: &StartSpec, has_trim: bool) -> std::result::Result<(), String> {
     for (key, v) in st.offsets() {

@@ -65,6 +65,12 @@ pub struct Summary {
     pub paper_source: Option<String>,
     /// Final position of the vehicle component (NED, m), when one was found.
     pub final_position_m: Option<[f64; 3]>,
+    /// The comparison the scenario belongs to (`vtol report` sets its phases side by side).
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub comparison: Option<String>,
+    /// The scenario's `[[phase]]` tables as flown.
+    #[serde(skip_serializing_if = "Vec::is_empty")]
+    pub phases: Vec<PhaseResult>,
     /// Start values applied on top of the system's bindings (trim, `[parameters]`, `--set`),
     /// in order, so that a run can be reproduced from the summary alone.
     pub start_values: Vec<(String, serde_json::Value)>,
@@ -207,6 +213,59 @@ pub fn position_errors(rec: &Recording, reference: &Reference) -> Option<Vec<Vec
             .map(|r| Vector3::new(p[0][r], p[1][r], p[2][r]) - p_ref[r])
             .collect(),
     )
+}
+
+/// One `[[phase]]` as flown: the altitude error `h_ref − h` (positive: below the reference,
+/// the paper's "altitude drop") over the rows with `from ≤ t ≤ to`.
+#[derive(Debug, Clone, Serialize, PartialEq)]
+pub struct PhaseResult {
+    pub name: String,
+    pub from_s: f64,
+    pub to_s: f64,
+    /// Largest `|h_ref − h|`, m; null when no row falls in the phase.
+    pub altitude_error_max_m: Option<f64>,
+    /// Mean of `h_ref − h`, m.
+    pub altitude_error_mean_m: Option<f64>,
+    pub paper_altitude_error_max_m: Option<f64>,
+    pub paper_altitude_error_mean_m: Option<f64>,
+}
+
+/// The altitude errors `h_ref − h` of `rec` against `reference`, with their times: the
+/// series a comparison plots.
+pub fn altitude_errors(rec: &Recording, reference: &Reference) -> Option<Vec<(f64, f64)>> {
+    let e = position_errors(rec, reference)?;
+    // NED: h = −z, so h_ref − h = z − z_ref.
+    Some(rec.time().iter().zip(&e).map(|(t, e)| (*t, e.z)).collect())
+}
+
+/// Each phase of `phases` measured on `rec` against `reference`.
+pub fn phase_results(
+    rec: &Recording,
+    reference: &Reference,
+    phases: &[crate::scenario::PhaseSpec],
+) -> Vec<PhaseResult> {
+    let errors = altitude_errors(rec, reference).unwrap_or_default();
+    phases
+        .iter()
+        .map(|p| {
+            let inside: Vec<f64> = errors
+                .iter()
+                .filter(|(t, _)| (p.from..=p.to).contains(t))
+                .map(|(_, e)| *e)
+                .collect();
+            let n = inside.len() as f64;
+            PhaseResult {
+                name: p.name.clone(),
+                from_s: p.from,
+                to_s: p.to,
+                altitude_error_max_m: (!inside.is_empty())
+                    .then(|| inside.iter().fold(0.0_f64, |m, e| m.max(e.abs()))),
+                altitude_error_mean_m: (!inside.is_empty()).then(|| inside.iter().sum::<f64>() / n),
+                paper_altitude_error_max_m: p.paper_altitude_error_max_m,
+                paper_altitude_error_mean_m: p.paper_altitude_error_mean_m,
+            }
+        })
+        .collect()
 }
 
 /// RMS and maximum of `‖e‖` over the samples, m (`(NaN, 0)` for none). A non-finite sample

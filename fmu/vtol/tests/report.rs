@@ -37,6 +37,8 @@ fn summary(name: &str, completed: bool, rms: Option<f64>, target: Option<f64>) -
         paper_attitude_rms_deg: None,
         paper_source: None,
         final_position_m: None,
+        comparison: None,
+        phases: Vec::new(),
         start_values: Vec::new(),
     }
 }
