@@ -125,7 +125,12 @@ pub fn markdown(groups: &BTreeMap<String, Vec<Flown>>, figure_dir: &str) -> Stri
         let order = phase_names(flights);
         let mut rows: Vec<(&str, &Summary, &summary::PhaseResult)> = flights
             .iter()
-            .flat_map(|f| f.summary.phases.iter().map(move |p| (p.name.as_str(), &f.summary, p)))
+            .flat_map(|f| {
+                f.summary
+                    .phases
+                    .iter()
+                    .map(move |p| (p.name.as_str(), &f.summary, p))
+            })
             .collect();
         rows.sort_by_key(|(phase, _, _)| order.iter().position(|o| o == phase));
         for (phase, r, p) in rows {

@@ -374,9 +374,15 @@ pub fn comparison_plot(path: &Path, title: &str, panels: &[ComparisonPanel]) -> 
         .collect();
     let xs = panels
         .iter()
-        .flat_map(|p| p.lines.iter().flat_map(|(_, pts)| pts.iter().map(|(x, _)| *x)))
+        .flat_map(|p| {
+            p.lines
+                .iter()
+                .flat_map(|(_, pts)| pts.iter().map(|(x, _)| *x))
+        })
         .filter(|x| x.is_finite());
-    let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| (a.min(x), b.max(x)));
+    let (lo, hi) = xs.fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), x| {
+        (a.min(x), b.max(x))
+    });
     let span = if lo < hi { vec![lo, hi] } else { vec![] };
     draw(path, title, &figures, &span).map_err(Error::Plot)
 }

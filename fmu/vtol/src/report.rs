@@ -119,7 +119,9 @@ pub fn report_with(
     let comparisons = compare::groups(flown);
     for (name, flights) in &comparisons {
         if let Err(e) = compare::draw(out, name, flights) {
-            outcome.errors.push((out.join(compare::figure_name(name)), e.to_string()));
+            outcome
+                .errors
+                .push((out.join(compare::figure_name(name)), e.to_string()));
         }
     }
     // The committed report (without plot links) sits in examples/, its figures in results/.

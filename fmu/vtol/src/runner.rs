@@ -337,6 +337,24 @@ fn out_dir(request: &RunRequest, name: &str) -> Result<PathBuf> {
     Ok(dir)
 }
 
+/// The limits of a scenario, none of them met yet: a run that never flew has not met them.
+fn unmet_limits(scenario: Option<&Scenario>) -> Vec<(Option<f64>, Option<f64>)> {
+    let Some(s) = scenario else {
+        return Vec::new();
+    };
+    let mut limits = vec![
+        (None, s.target_position_rms_m),
+        (None, s.paper_position_max_m),
+        (None, s.paper_attitude_rms_deg),
+    ];
+    limits.extend(
+        s.phases
+            .iter()
+            .map(|p| (None, p.paper_altitude_error_max_m)),
+    );
+    limits
+}
+
 fn base_summary(name: &str, scenario: Option<&Scenario>, system: &Path) -> Summary {
     Summary {
         scenario: name.to_owned(),
@@ -368,14 +386,7 @@ fn base_summary(name: &str, scenario: Option<&Scenario>, system: &Path) -> Summa
         sideslip_rms_converged_deg: None,
         target_position_rms_m: scenario.and_then(|s| s.target_position_rms_m),
         // A run that never flew has not met its target.
-        target_met: summary::targets_met(
-            false,
-            &[
-                (None, scenario.and_then(|s| s.target_position_rms_m)),
-                (None, scenario.and_then(|s| s.paper_position_max_m)),
-                (None, scenario.and_then(|s| s.paper_attitude_rms_deg)),
-            ],
-        ),
+        target_met: summary::targets_met(false, &unmet_limits(scenario)),
         paper_position_rms_m: scenario.and_then(|s| s.paper_position_rms_m),
         paper_position_max_m: scenario.and_then(|s| s.paper_position_max_m),
         paper_attitude_rms_deg: scenario.and_then(|s| s.paper_attitude_rms_deg),

@@ -304,14 +304,18 @@ pub fn targets_met(completed: bool, pairs: &[(Option<f64>, Option<f64>)]) -> Opt
 /// `target_met` of a summary: its position-RMS target and, where the scenario gives them,
 /// the paper's position maximum and attitude RMS.
 pub fn summary_target_met(s: &Summary) -> Option<bool> {
-    targets_met(
-        s.completed,
-        &[
-            (s.position_rms_m, s.target_position_rms_m),
-            (s.position_max_m, s.paper_position_max_m),
-            (s.attitude_rms_deg, s.paper_attitude_rms_deg),
-        ],
-    )
+    let mut limits = vec![
+        (s.position_rms_m, s.target_position_rms_m),
+        (s.position_max_m, s.paper_position_max_m),
+        (s.attitude_rms_deg, s.paper_attitude_rms_deg),
+    ];
+    // A phase with the paper's altitude error is held to it, as the paper's largest error.
+    limits.extend(
+        s.phases
+            .iter()
+            .map(|p| (p.altitude_error_max_m, p.paper_altitude_error_max_m)),
+    );
+    targets_met(s.completed, &limits)
 }
 
 /// Position and attitude errors against `reference`, from the recorded initial position.

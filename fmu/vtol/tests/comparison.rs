@@ -86,10 +86,7 @@ fn flight() -> (Recording, Reference) {
             0.0
         };
         let p = Vector3::new(10.0 * t, 0.0, -50.0 + drop);
-        rec.push(
-            t,
-            &[p.x, p.y, p.z, p.x, 0.0, -50.0, q.w, q.i, q.j, q.k],
-        );
+        rec.push(t, &[p.x, p.y, p.z, p.x, 0.0, -50.0, q.w, q.i, q.j, q.k]);
     }
     (rec, Reference::recorded("d", "r"))
 }
@@ -98,7 +95,10 @@ fn flight() -> (Recording, Reference) {
 fn a_phase_measures_its_own_altitude_error() {
     let (rec, reference) = flight();
     let errors = altitude_errors(&rec, &reference).unwrap();
-    assert!((errors[400].1 - 0.5).abs() < 1e-9, "below the reference is positive");
+    assert!(
+        (errors[400].1 - 0.5).abs() < 1e-9,
+        "below the reference is positive"
+    );
     let s = parse(
         "[[phase]]\nname = \"sink\"\nfrom = 2.0\nto = 6.0\npaper_altitude_error_max_m = 0.4\n\
          [[phase]]\nname = \"level\"\nfrom = 7.0\nto = 10.0\n",
@@ -112,7 +112,10 @@ fn a_phase_measures_its_own_altitude_error() {
     assert!(phases[1].altitude_error_max_m.unwrap() < 1e-9);
     // A phase past the end of the flight has no rows, no figures.
     let late = parse("[[phase]]\nname = \"late\"\nfrom = 20.0\nto = 30.0\n").unwrap();
-    assert_eq!(phase_results(&rec, &reference, &late.phases)[0].altitude_error_max_m, None);
+    assert_eq!(
+        phase_results(&rec, &reference, &late.phases)[0].altitude_error_max_m,
+        None
+    );
 }
 
 fn flown(scenario: &str, comparison: Option<&str>, max: f64) -> Flown {
@@ -166,7 +169,10 @@ fn flown(scenario: &str, comparison: Option<&str>, max: f64) -> Flown {
 
 #[test]
 fn comparisons_group_by_name_and_tabulate_each_phase() {
-    assert_eq!(figure_name("Lu Fig. 17: transition, altitude"), "lu_fig_17_transition_altitude.png");
+    assert_eq!(
+        figure_name("Lu Fig. 17: transition, altitude"),
+        "lu_fig_17_transition_altitude.png"
+    );
     let g = groups(vec![
         flown("mpc", Some("Lu Fig. 17"), 0.2),
         flown("alone", None, 9.0),
@@ -175,8 +181,14 @@ fn comparisons_group_by_name_and_tabulate_each_phase() {
     assert_eq!(g.len(), 1);
     assert_eq!(g["Lu Fig. 17"].len(), 2);
     let md = markdown(&g, "results/");
-    assert!(md.contains("| forward transition | mpc | 0.20 | 0.41 | 0.10 | – |"), "{md}");
-    assert!(md.contains("| forward transition | linear | 0.60 | 0.41 | 0.30 | – |"), "{md}");
+    assert!(
+        md.contains("| forward transition | mpc | 0.20 | 0.41 | 0.10 | – |"),
+        "{md}"
+    );
+    assert!(
+        md.contains("| forward transition | linear | 0.60 | 0.41 | 0.30 | – |"),
+        "{md}"
+    );
     assert!(md.contains("](results/lu_fig_17.png)"), "{md}");
     assert!(!md.contains("alone"));
     assert_eq!(markdown(&BTreeMap::new(), ""), "");

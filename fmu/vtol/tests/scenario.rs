@@ -286,11 +286,15 @@ fn every_shipped_scenario_states_its_target() {
     assert!(files.len() >= 30, "{} scenarios", files.len());
     for f in files {
         let s = Scenario::load(&f).unwrap();
-        // A position-RMS target, or the paper's largest error (the aerobatics of Lu §8.4).
+        // A position-RMS target, the paper's largest error (the aerobatics of Lu §8.4), or the
+        // paper's altitude error in a phase (the baselines of Lu §8.3).
         let target = s.target_position_rms_m;
         assert!(
             target.is_some_and(|t| t > 0.0 && t <= 0.5)
-                || s.paper_position_max_m.is_some_and(|m| m > 0.0 && m <= 1.5),
+                || s.paper_position_max_m.is_some_and(|m| m > 0.0 && m <= 1.5)
+                || s.phases
+                    .iter()
+                    .any(|p| p.paper_altitude_error_max_m.is_some_and(|m| m > 0.0)),
             "{}: target {target:?}",
             f.display()
         );
