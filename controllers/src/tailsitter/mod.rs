@@ -3,4 +3,6 @@
 //! thrust-acceleration commands) as the MPC does, so a system swaps one for the other.
 
 pub mod attitude;
+pub mod l1;
 pub mod linear_transition;
+pub mod tecs;
