@@ -1,0 +1,207 @@
+//! The `tecs` unit against the plain-Rust `vtol_controllers::tailsitter::tecs::TecsController`
+//! it wraps: equal commands and diagnostics sample by sample in Co-Simulation and at the time
+//! events of Model Exchange, bad parameters refused by name (package the FMUs first; the tests
+//! read `$CARGO_TARGET_DIR/fmu/<id>.fmu`).
+
+mod common;
+
+use common::*;
+use fmi::fmi2::import::Fmi2Import;
+use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
+use fmi::traits::FmiInstance;
+use nalgebra::{UnitQuaternion, Vector3};
+use vtol_controllers::tailsitter::tecs::{NavState, TecsConfig, TecsController};
+
+const DT: f64 = 0.01;
+
+/// The measured state at sample `k`: 60 m from the circle's centre (10 m outside), 1 m below
+/// its altitude and climbing, 17 m/s along a curve, nose pitched and banked, the pitot
+/// reading a slowly varying airspeed. Not a flight, but every loop sees an error that changes.
+fn input(k: usize) -> (NavState, f64) {
+    let t = k as f64 * DT;
+    let psi = 0.3 * t;
+    let c = TecsConfig::default().loiter.center;
+    let position = c + Vector3::new(-60.0 * psi.cos(), -60.0 * psi.sin(), 1.0 - 0.2 * t);
+    let velocity = Vector3::new(17.0 * psi.sin(), -17.0 * psi.cos(), -0.2);
+    let attitude = UnitQuaternion::from_euler_angles(0.3 * (2.0 * t).sin(), 0.25, psi - 1.5);
+    let airspeed = 17.0 + 0.5 * (1.3 * t).sin();
+    (
+        NavState {
+            position,
+            velocity,
+            attitude,
+        },
+        airspeed,
+    )
+}
+
+fn set<I: Common>(imp: &Fmi2Import, inst: &mut I, base: &str, values: &[f64]) {
+    let names: Vec<String> = (1..=values.len()).map(|i| format!("{base}[{i}]")).collect();
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    inst.set_real(&vrs(imp, &refs), values)
+        .unwrap_or_else(|e| panic!("set {base}: {e:?}"));
+}
+
+fn set_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, k: usize) {
+    let (s, airspeed) = input(k);
+    let q = s.attitude.quaternion();
+    set(imp, inst, "position", s.position.as_slice());
+    set(imp, inst, "velocity", s.velocity.as_slice());
+    set(imp, inst, "attitude", &[q.w, q.i, q.j, q.k]);
+    inst.set_real(&[vr(imp, "airspeed")], &[airspeed]).unwrap();
+}
+
+const OUTPUTS: [&str; 14] = [
+    "thrust_accel_cmd",
+    "angular_velocity_cmd[1]",
+    "angular_velocity_cmd[2]",
+    "angular_velocity_cmd[3]",
+    "position_ref[1]",
+    "position_ref[2]",
+    "position_ref[3]",
+    "attitude_ref[1]",
+    "attitude_ref[2]",
+    "attitude_ref[3]",
+    "attitude_ref[4]",
+    "pitch_setpoint",
+    "bank_setpoint",
+    "total_energy_rate_error",
+];
+
+fn outputs<I: Common>(imp: &Fmi2Import, inst: &mut I) -> Vec<f64> {
+    let mut v = vec![0.0; OUTPUTS.len()];
+    inst.get_real(&vrs(imp, &OUTPUTS), &mut v).unwrap();
+    v
+}
+
+/// The library controller over samples 0..n: the outputs after each.
+fn library(n: usize) -> Vec<Vec<f64>> {
+    let mut c = TecsController::new(TecsConfig::default()).unwrap();
+    (0..n)
+        .map(|k| {
+            let (s, airspeed) = input(k);
+            let out = c.step(DT, &s, airspeed);
+            let d = out.diagnostics;
+            let q = d.attitude_ref.quaternion();
+            let mut v = vec![out.thrust_accel];
+            v.extend_from_slice(out.angular_velocity.as_slice());
+            v.extend_from_slice(d.position_ref.as_slice());
+            v.extend_from_slice(&[q.w, q.i, q.j, q.k]);
+            v.extend_from_slice(&[d.energy.pitch, d.guidance.bank, d.energy.total_rate_error]);
+            v
+        })
+        .collect()
+}
+
+/// Equal to rounding: the cdylib and this test are compiled apart.
+fn same(fmu: &[f64], lib: &[f64], what: &str) {
+    for ((a, b), name) in fmu.iter().zip(lib).zip(OUTPUTS) {
+        assert!(
+            (a - b).abs() <= 1e-9 * b.abs().max(1.0),
+            "{what}: {name} FMU {a}, library {b}"
+        );
+    }
+}
+
+#[test]
+fn tecs_cs_samples_are_the_library_controller() {
+    let n = 800;
+    let want = library(n);
+    let imp = import("tecs");
+    let mut cs = imp.instantiate_cs("tecs_cs", false, true).unwrap();
+    set_inputs(&imp, &mut cs, 0);
+    FmiInstance::enter_initialization_mode(&mut cs, None, 0.0, None).unwrap();
+    Common::exit_initialization_mode(&mut cs).unwrap();
+    same(
+        &outputs(&imp, &mut cs),
+        &want[0],
+        "sample 0 at initialization",
+    );
+    for (k, w) in want.iter().enumerate().skip(1) {
+        set_inputs(&imp, &mut cs, k);
+        let t = (k - 1) as f64 * DT;
+        cs.do_step(t, 0.5 * DT, true).unwrap();
+        same(
+            &outputs(&imp, &mut cs),
+            &want[k - 1],
+            &format!("held before sample {k}"),
+        );
+        cs.do_step(t + 0.5 * DT, 0.5 * DT, true).unwrap();
+        same(&outputs(&imp, &mut cs), w, &format!("sample {k}"));
+    }
+    // The loops did work: the thrust and the bank moved.
+    let thrust: Vec<f64> = want.iter().map(|w| w[0]).collect();
+    let spread = thrust.iter().cloned().fold(f64::MIN, f64::max)
+        - thrust.iter().cloned().fold(f64::MAX, f64::min);
+    assert!(spread > 0.1, "thrust spread {spread}");
+    assert!(
+        want.iter().all(|w| w[12] > 0.0),
+        "bank right towards the centre"
+    );
+}
+
+#[test]
+fn tecs_me_time_events_sample_the_same_sequence() {
+    let n = 300;
+    let want = library(n);
+    let imp = import("tecs");
+    let mut me = imp.instantiate_me("tecs_me", false, true).unwrap();
+    set_inputs(&imp, &mut me, 0);
+    FmiInstance::enter_initialization_mode(&mut me, None, 0.0, None).unwrap();
+    Common::exit_initialization_mode(&mut me).unwrap();
+    let mut flags = fmi::EventFlags::default();
+    me.new_discrete_states(&mut flags).unwrap();
+    same(&outputs(&imp, &mut me), &want[0], "sample 0");
+    for (k, w) in want.iter().enumerate().skip(1) {
+        let te = flags.next_event_time.expect("time event announced");
+        assert!((te - k as f64 * DT).abs() < 1e-12, "event {k} at {te}");
+        me.enter_continuous_time_mode().unwrap();
+        me.set_time(te).unwrap();
+        set_inputs(&imp, &mut me, k);
+        let (mut enter, mut term) = (false, false);
+        me.completed_integrator_step(true, &mut enter, &mut term)
+            .unwrap();
+        same(
+            &outputs(&imp, &mut me),
+            &want[k - 1],
+            &format!("held before event {k}"),
+        );
+        me.enter_event_mode().unwrap();
+        me.new_discrete_states(&mut flags).unwrap();
+        same(&outputs(&imp, &mut me), w, &format!("ME sample {k}"));
+    }
+}
+
+fn rejects(param: &str, value: f64) {
+    let imp = import("tecs");
+    let name = format!("tecs_bad_{}", param.replace(['[', ']'], "_"));
+    let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
+    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
+        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+        assert!(
+            Common::exit_initialization_mode(&mut inst).is_err(),
+            "{param} = {value} accepted"
+        );
+    }
+    let msgs = messages(&name);
+    assert!(
+        msgs.iter().any(|(l, m)| *l == log::Level::Error
+            && (m.contains(&format!("'{param}'")) || m.contains(&format!("`{param}`")))),
+        "no error naming '{param}': {msgs:?}"
+    );
+}
+
+#[test]
+fn bad_parameters_are_refused_by_name() {
+    rejects("time_constant", 0.0);
+    rejects("integrator_gain_throttle", -0.1);
+    rejects("speed_weight", 3.0);
+    rejects("thrust_trim", 40.0);
+    rejects("pitch_max", -1.0);
+    rejects("radius", 0.0);
+    rejects("direction", 0.5);
+    rejects("l1_period", f64::NAN);
+    rejects("sample_period", 0.0);
+    rejects("airspeed_setpoint", -5.0);
+    rejects("attitude_gain[3]", -1.0);
+}
