@@ -80,7 +80,12 @@ fn library(n: usize) -> Vec<Vec<f64>> {
     (0..n)
         .map(|k| {
             let (s, airspeed) = input(k);
-            let out = c.step(DT, &s, airspeed);
+            // The start sample does not seed the loops (`TecsController::preview`).
+            let out = if k == 0 {
+                c.preview(DT, &s, airspeed)
+            } else {
+                c.step(DT, &s, airspeed)
+            };
             let d = out.diagnostics;
             let q = d.attitude_ref.quaternion();
             let mut v = vec![out.thrust_accel];

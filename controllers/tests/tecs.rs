@@ -241,3 +241,95 @@ fn bad_parameters_are_refused_by_name() {
     bad(|c| c.airspeed_setpoint = 0.0, "airspeed_setpoint");
     bad(|c| c.attitude.gain.y = -1.0, "attitude_gain[2]");
 }
+
+/// On the circle's west point, level at 50 m, 18 m/s north, nose at the trim pitch.
+fn on_circle() -> NavState {
+    NavState {
+        position: Vector3::new(60.0, 0.0, -50.0),
+        velocity: Vector3::new(18.0, 0.0, 0.0),
+        attitude: UnitQuaternion::from_euler_angles(0.0, 13f64.to_radians(), 0.0),
+    }
+}
+
+/// What a co-simulation master shows a sampled unit at its start sample: the inputs' start
+/// values (origin, at rest, identity attitude), not the plant's start state.
+fn start_values() -> NavState {
+    NavState {
+        position: Vector3::zeros(),
+        velocity: Vector3::zeros(),
+        attitude: UnitQuaternion::identity(),
+    }
+}
+
+#[test]
+fn a_start_sample_from_start_values_does_not_seed_the_loops() {
+    let mut c = TecsController::new(TecsConfig::default()).unwrap();
+    let pristine = c.clone();
+    let bogus = c.preview(DT, &start_values(), 18.0);
+    assert_eq!(c, pristine, "preview touched the memory");
+    // The same commands as a step would give.
+    assert_eq!(
+        bogus.thrust_accel,
+        pristine
+            .clone()
+            .step(DT, &start_values(), 18.0)
+            .thrust_accel
+    );
+    let out = c.step(DT, &on_circle(), 18.0);
+    let e = out.diagnostics.energy;
+    assert!(
+        (e.altitude_ref - 50.0).abs() < 1e-9,
+        "h_ref {}",
+        e.altitude_ref
+    );
+    assert!(
+        (e.pitch - 13f64.to_radians()).abs() < 3f64.to_radians(),
+        "pitch {} deg",
+        e.pitch.to_degrees()
+    );
+    // Seeding from the start values instead: the reference starts 50 m low and the pitch
+    // loop dives (what the first flight did).
+    let mut seeded = TecsController::new(TecsConfig::default()).unwrap();
+    seeded.step(DT, &start_values(), 18.0);
+    let e = seeded.step(DT, &on_circle(), 18.0).diagnostics.energy;
+    assert!(e.altitude_ref < 1.0, "h_ref {}", e.altitude_ref);
+    assert!(e.pitch < 0.0, "pitch {}", e.pitch);
+}
+
+#[test]
+fn on_the_circle_the_bank_turns_towards_the_centre() {
+    // Clockwise from the west point heading north: the centre is to the right, so the bank is
+    // positive (right wing down) and about the coordinated-turn bank atan(V²/(g r)) = 33.4°;
+    // counter-clockwise from the east point heading north, left (negative).
+    let mut c = TecsController::new(TecsConfig::default()).unwrap();
+    let out = c.step(DT, &on_circle(), 18.0);
+    let bank = out.diagnostics.guidance.bank.to_degrees();
+    assert!((bank - 33.4).abs() < 1.0, "bank {bank}");
+    // The set-point's right wing points down: y_b has a positive world z (NED).
+    let wing = out.diagnostics.attitude_ref * Vector3::y();
+    assert!(wing.z > 0.5, "wing {wing:?}");
+    // At the set-point attitude the body rates are the coordinated-turn feed-forward, in body
+    // axes: a right turn about world down at g tan φ / V.
+    let mut banked = on_circle();
+    banked.attitude = out.diagnostics.attitude_ref;
+    let out = c.step(DT, &banked, 18.0);
+    let world = out.diagnostics.attitude_ref * out.angular_velocity;
+    let want = 9.81 * out.diagnostics.guidance.bank.tan() / 18.5;
+    assert!(
+        (world.z - want).abs() < 0.05,
+        "world rate {world:?}, want {want}"
+    );
+    assert!(world.x.hypot(world.y) < 0.05, "world rate {world:?}");
+    let mut config = TecsConfig::default();
+    config.loiter.direction = -1.0;
+    let mut ccw = TecsController::new(config).unwrap();
+    let mut state = on_circle();
+    state.position.y = 100.0;
+    let bank = ccw
+        .step(DT, &state, 18.0)
+        .diagnostics
+        .guidance
+        .bank
+        .to_degrees();
+    assert!((bank + 33.4).abs() < 1.0, "bank {bank}");
+}

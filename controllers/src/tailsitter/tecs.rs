@@ -590,6 +590,17 @@ impl TecsController {
         }
     }
 
+    /// The commands [`Self::step`] would give, without touching the controller's memory (the
+    /// altitude reference, the airspeed filter, the integrators). A co-simulation master takes
+    /// a sampled unit's start sample when it first reads the outputs, from the inputs' start
+    /// values (ARCHITECTURE.md §4.10), not from the plant's start state: seeding the altitude
+    /// reference and the airspeed filter there would have the loops chase a fictitious
+    /// altitude (h = 0 for a vehicle at 50 m) for `h / climb_rate_max` seconds. The unit
+    /// answers its start sample with this and seeds the memory at the first sample after it.
+    pub fn preview(&self, dt: f64, state: &NavState, airspeed: f64) -> TecsOutput {
+        self.clone().step(dt, state, airspeed)
+    }
+
     /// The energy loops (their integrators, for inspection).
     pub fn energy_loops(&self) -> &Tecs {
         &self.tecs

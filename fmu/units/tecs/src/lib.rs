@@ -396,9 +396,15 @@ impl TecsUnit {
             velocity: Vector3::from(v.array::<3>(VELOCITY)),
             attitude: unit_params::attitude_input(v, ATTITUDE, &mut self.warned_zero_attitude, log),
         };
-        let out = self
-            .controller
-            .step(self.sample_period, &state, v.real(AIRSPEED));
+        // The start sample reads the master's start values, not the plant's start state
+        // (`TecsController::preview`): answer it without seeding the loops' memory.
+        let airspeed = v.real(AIRSPEED);
+        let out = if self.clock.samples() == 0 {
+            self.controller
+                .preview(self.sample_period, &state, airspeed)
+        } else {
+            self.controller.step(self.sample_period, &state, airspeed)
+        };
         let d = &out.diagnostics;
         let q = d.attitude_ref.quaternion();
         v.set_real(THRUST_ACCEL_CMD, out.thrust_accel);
