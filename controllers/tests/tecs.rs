@@ -333,3 +333,19 @@ fn on_the_circle_the_bank_turns_towards_the_centre() {
         .to_degrees();
     assert!((bank + 33.4).abs() < 1.0, "bank {bank}");
 }
+
+#[test]
+fn in_a_crosswind_the_heading_set_point_is_the_nose_not_the_ground_track() {
+    // Crabbed 9.6° left of a northward ground track (3 m/s from the west at 18 m/s): the
+    // set-point keeps the nose's heading, so the attitude loop does not yaw it into sideslip.
+    let mut c = TecsController::new(TecsConfig::default()).unwrap();
+    let crab = -(3.0f64 / 18.0).asin();
+    let mut state = on_circle();
+    state.attitude = UnitQuaternion::from_euler_angles(0.0, 13f64.to_radians(), crab);
+    let out = c.step(DT, &state, 18.0);
+    assert!(
+        (out.diagnostics.heading - crab).abs() < 1e-9,
+        "heading {}",
+        out.diagnostics.heading
+    );
+}

@@ -565,7 +565,7 @@ impl TecsController {
         let energy = self
             .tecs
             .step(dt, &input, -c.loiter.center.z, c.airspeed_setpoint);
-        let heading = course(&state.velocity, &state.attitude);
+        let heading = nose_heading(&state.attitude);
         let setpoint = tailsitter_attitude(heading, energy.pitch, guidance.bank);
         let v = self
             .tecs
@@ -607,12 +607,8 @@ impl TecsController {
     }
 }
 
-/// The heading of the ground velocity, or of the nose below 1 m/s of ground speed.
-fn course(velocity: &Vector3<f64>, attitude: &UnitQuaternion<f64>) -> f64 {
-    if velocity.x.hypot(velocity.y) > 1.0 {
-        velocity.y.atan2(velocity.x)
-    } else {
-        let nose = attitude * Vector3::x();
-        nose.y.atan2(nose.x)
-    }
+/// The heading of the nose (the `heading` of `tailsitter_attitude` that gives `attitude`).
+fn nose_heading(attitude: &UnitQuaternion<f64>) -> f64 {
+    let nose = attitude * Vector3::x();
+    nose.y.atan2(nose.x)
 }
