@@ -37,19 +37,44 @@
 //!
 //! # Attitude
 //!
-//! The set-point is `tailsitter_attitude(heading, θ_sp, φ_sp)`: the heading follows the ground
-//! velocity (course), the bank `φ_sp` is L1's. A coordinated-turn yaw rate
+//! The set-point is `tailsitter_attitude(heading, θ_sp, φ_sp)`: the heading is the nose's own
+//! (no yaw error), the bank `φ_sp` is L1's; PX4's fixed-wing attitude loop likewise leaves the
+//! yaw to turn coordination. A heading set to the ground course would crab the nose into the
+//! wind's drift: in the 3 m/s crosswind of the nominal profile a sideslip of `asin(3/18)` ≈ 10°
+//! (measured in straight flight: 10.1° RMS with the course, 1.6° with the nose heading). A coordinated-turn yaw rate
 //! `ψ̇ = g tan φ_sp / V` (world down axis) is fed forward through the set-point attitude to
 //! the body rates, and [`AttitudeLoop::rate_command`] closes the loop.
 //!
 //! # Tuning (the defaults; `baseline_tecs_loiter_18ms_nominal`)
 //!
-//! Lu et al. tuned the three loops in sequence by Ziegler–Nichols (attitude, then energy
-//! balance, then total energy). That sequence has not been run on these defaults yet: they
-//! are first estimates (attitude gains 6, 6, 3 1/s, a time constant of 2 s, dampings 0.5,
-//! integrator gains 0.3 1/s, L1 period 8 s), and with them the nominal loiter loses altitude
-//! in the 33° bank of the circle (about 25 m at worst, `baseline_tecs_loiter_18ms_nominal`),
-//! far beyond the paper's 2.5 m. The limits and trims are those documented on each field.
+//! As Lu et al. §8.3.2 tuned PX4's TECS: the loops in sequence, inner to outer, each by
+//! Ziegler–Nichols in closed-loop flight of the nominal loiter through the FMUs (`vtol run …
+//! --set tecs.<param>=…`), the loops not yet tuned at their first estimates.
+//!
+//! 0. Trim (PX4 calibrates `FW_THR_TRIM` and `FW_PSP_OFF` in level flight): a straight flight
+//!    (`radius` 5000 m) settles at a thrust command of 9.8 m/s² and 13.5° of pitch; the
+//!    thrust trim is that command (the model's 2.2 m/s² left 7.6 m/s² to the integrator),
+//!    the pitch trim stays the model's 13°.
+//! 1. Attitude loop, P (PX4's attitude P): roll and pitch gain K, yaw K/2, raised until the
+//!    body-rate command oscillates steadily. The pitch axis goes first: rate-command RMS
+//!    0.42 rad/s at K = 20, 1.6 at 22, saturated beyond 26; `K_u` = 22, `T_u` = 0.24 s. ZN P:
+//!    `K = 0.5 K_u` = 11 (yaw 5.5). Roll did not oscillate up to K = 80.
+//! 2. Energy balance loop, PI on the balance rate error (`pitch_damping`, with
+//!    `integrator_gain_pitch` = 0): pitch set-point RMS 0.057 rad at 2.5, 0.21 at 3, saturated
+//!    at 3.5; `K_u` = 3, `T_u` = 0.50 s. ZN PI: `K_p = 0.45 K_u` = 1.35,
+//!    `K_i = K_p/(T_u/1.2)` = 3.2 1/s.
+//! 3. Total energy loop, PI on the total energy rate error (`throttle_damping`, with
+//!    `integrator_gain_throttle` = 0): thrust-command RMS 0.9 m/s² at 8, 5.2 (oscillating,
+//!    saturated) at 16; `K_u` = 16, `T_u` = 0.57 s. ZN PI: `K_p` = 7.2, `K_i` = 15 1/s.
+//! 4. Refinement for the nominal sensor noise: the full ZN integrators hold altitude as well
+//!    (|h_ref − h| mean 0.04 m, max 0.35 m) but move the thrust command by 1.0 m/s² RMS;
+//!    halved (`K_i` = 1.6 and 7.5 1/s) they give mean 0.05 m, max 0.38 m at 0.86 m/s² RMS, and
+//!    are the defaults. The altitude time constant (2 s) and the L1 period (8 s) were not
+//!    tuned.
+//!
+//! With them the nominal loiter holds altitude to a few decimetres (the scenario's header
+//! has the measured figures; Lu et al. report a 1.5 m mean, 2.5 m maximum drop for PX4's
+//! TECS on their vehicle). The limits are those documented on each field.
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use vtol_models::limits::{self, ParameterError, Range};
@@ -88,7 +113,10 @@ pub struct TecsParams {
     /// Extra total energy rate per unit load factor above 1 in a turn, m²/s³ (PX4
     /// `FW_T_RLL2THR`).
     pub roll_to_thrust: f64,
-    /// Thrust acceleration of level flight at the set-point airspeed, m/s² (PX4 `FW_THR_TRIM`).
+    /// Thrust-acceleration **command** of level flight at the set-point airspeed, m/s² (PX4
+    /// `FW_THR_TRIM`, which PX4 likewise has measured in level flight): 9.8 through the rate
+    /// loop's map `thr = k_T a_T`, which loses most of the thrust to the propeller inflow at
+    /// 18 m/s (the plant then makes 2.5 m/s², the model's trim 2.2).
     pub thrust_trim: f64,
     /// Smallest thrust acceleration, m/s² (PX4 `FW_THR_MIN`).
     pub thrust_min: f64,
@@ -106,24 +134,24 @@ pub struct TecsParams {
 }
 
 impl Default for TecsParams {
-    /// The trim values are the controllers' model at 18 m/s (`vtol_models::trim`, Lu Fig. 15:
-    /// 13°); the limits PX4's defaults where they fit the airframe; the gains tuned here (module
-    /// doc).
+    /// The pitch trim is the controllers' model at 18 m/s (`vtol_models::trim`, Lu Fig. 15:
+    /// 13°), the thrust trim the command measured in level flight (field doc); the limits PX4's
+    /// defaults where they fit the airframe; the gains tuned here (module doc).
     fn default() -> Self {
         Self {
             time_constant: 2.0,
             airspeed_time_constant: 2.0,
-            throttle_damping: 0.5,
-            integrator_gain_throttle: 0.3,
-            integrator_gain_pitch: 0.3,
-            pitch_damping: 0.5,
+            throttle_damping: 7.2,
+            integrator_gain_throttle: 7.5,
+            integrator_gain_pitch: 1.6,
+            pitch_damping: 1.35,
             climb_rate_max: 5.0,
             sink_rate_max: 5.0,
             sink_rate_min: 2.0,
             speed_weight: 1.0,
             airspeed_filter_omega: 2.0,
             roll_to_thrust: 15.0,
-            thrust_trim: 2.2,
+            thrust_trim: 9.8,
             thrust_min: 0.5,
             thrust_max: 15.0,
             pitch_trim: 13f64.to_radians(),
@@ -465,7 +493,7 @@ impl Default for TecsConfig {
             },
             airspeed_setpoint: 18.0,
             attitude: AttitudeLoop {
-                gain: Vector3::new(6.0, 6.0, 3.0),
+                gain: Vector3::new(11.0, 11.0, 5.5),
                 max_rate: Vector3::new(3.0, 3.0, 2.0),
             },
         }
