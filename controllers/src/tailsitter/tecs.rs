@@ -41,9 +41,10 @@
 //! (no yaw error), the bank `φ_sp` is L1's; PX4's fixed-wing attitude loop likewise leaves the
 //! yaw to turn coordination. A heading set to the ground course would crab the nose into the
 //! wind's drift: in the 3 m/s crosswind of the nominal profile a sideslip of `asin(3/18)` ≈ 10°
-//! (measured in straight flight: 10.1° RMS with the course, 1.6° with the nose heading). A coordinated-turn yaw rate
-//! `ψ̇ = g tan φ_sp / V` (world down axis) is fed forward through the set-point attitude to
-//! the body rates, and [`AttitudeLoop::rate_command`] closes the loop.
+//! (measured in straight flight: 10.1° RMS with the course, 1.6° with the nose heading). A
+//! coordinated-turn yaw rate `ψ̇ = g tan φ_sp / V` (world down axis) is fed forward through
+//! the set-point attitude to the body rates, and [`AttitudeLoop::rate_command`] closes the
+//! loop.
 //!
 //! # Tuning (the defaults; `baseline_tecs_loiter_18ms_nominal`)
 //!

@@ -284,7 +284,7 @@ fn declare_io(info: ModelInfo) -> ModelInfo {
         .var(out("attitude_ref", ATTITUDE_REF, "1").vector(4).components(WXYZ).describe("Attitude set-point R_z(heading) R_y(pitch) R_x(bank), (w, x, y, z)"))
         .var(out("pitch_setpoint", PITCH_SETPOINT, "rad").describe("Pitch set-point of the energy balance loop (nose above the horizon)"))
         .var(out("bank_setpoint", BANK_SETPOINT, "rad").describe("Bank set-point atan(a_lat / g) of the L1 guidance"))
-        .var(out("heading_setpoint", HEADING_SETPOINT, "rad").describe("Heading set-point: the course of the measured velocity"))
+        .var(out("heading_setpoint", HEADING_SETPOINT, "rad").describe("Heading set-point: the heading of the measured nose (yaw left to turn coordination)"))
         .var(out("altitude_error", ALTITUDE_ERROR, "m").describe("Altitude reference minus altitude, h_ref - h"))
         .var(out("airspeed_filtered", AIRSPEED_FILTERED, "m/s").describe("Airspeed of the TECS filter (pitot corrected by cos pitch_trim)"))
         .var(out("total_energy_error", TOTAL_ENERGY_ERROR, "m2/s2").describe("Specific total energy error g (h_ref - h) + (V_sp^2 - V^2)/2"))
