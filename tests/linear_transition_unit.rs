@@ -207,10 +207,10 @@ fn rejects(param: &str, value: f64) {
     }
     let msgs = messages(&name);
     assert!(
-        msgs.iter().any(
-            |(l, m)| *l == log::Level::Error && m.contains(&format!("'{param}'"))
-                || *l == log::Level::Error && m.contains(&format!("`{param}`"))
-        ),
+        msgs.iter().any(|(l, m)| {
+            *l == log::Level::Error
+                && (m.contains(&format!("'{param}'")) || m.contains(&format!("`{param}`")))
+        }),
         "no error naming '{param}': {msgs:?}"
     );
 }
