@@ -10,7 +10,7 @@ use common::*;
 use fmi::fmi2::import::Fmi2Import;
 use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
 use fmi::traits::FmiInstance;
-use nalgebra::{UnitQuaternion, Vector3};
+use nalgebra::Vector3;
 use vtol_controllers::tailsitter::attitude::tailsitter_attitude;
 use vtol_controllers::tailsitter::linear_transition::{
     LinearTransition, LinearTransitionParams, Measurement,
@@ -52,22 +52,10 @@ fn measurement(k: usize) -> Measurement {
     }
 }
 
-fn set<I: Common>(imp: &Fmi2Import, inst: &mut I, base: &str, values: &[f64]) {
-    let names: Vec<String> = (1..=values.len()).map(|i| format!("{base}[{i}]")).collect();
-    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    inst.set_real(&vrs(imp, &refs), values)
-        .unwrap_or_else(|e| panic!("set {base}: {e:?}"));
-}
-
-fn quat(q: &UnitQuaternion<f64>) -> [f64; 4] {
-    let q = q.quaternion();
-    [q.w, q.i, q.j, q.k]
-}
-
 fn set_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, m: &Measurement) {
-    set(imp, inst, "position", m.position.as_slice());
-    set(imp, inst, "velocity", m.velocity.as_slice());
-    set(imp, inst, "attitude", &quat(&m.attitude));
+    set_vector(imp, inst, "position", m.position.as_slice());
+    set_vector(imp, inst, "velocity", m.velocity.as_slice());
+    set_vector(imp, inst, "attitude", &wxyz(&m.attitude));
 }
 
 fn set_schedule<I: Common>(imp: &Fmi2Import, inst: &mut I) {
@@ -109,7 +97,7 @@ fn library(n: usize) -> Vec<(Vec<f64>, i32)> {
             let mut v = vec![cmd.thrust_accel];
             v.extend_from_slice(cmd.angular_velocity.as_slice());
             v.extend_from_slice(cmd.position_ref.as_slice());
-            v.extend_from_slice(&quat(&cmd.attitude_ref));
+            v.extend_from_slice(&wxyz(&cmd.attitude_ref));
             v.push(cmd.pitch_ref);
             (v, cmd.phase as i32)
         })
@@ -194,35 +182,14 @@ fn me_time_events_sample_the_same_sequence() {
     }
 }
 
-fn rejects(param: &str, value: f64) {
-    let imp = import("linear_transition");
-    let name = format!("lt_bad_{param}");
-    let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
-    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
-        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-        assert!(
-            Common::exit_initialization_mode(&mut inst).is_err(),
-            "{param} = {value} accepted"
-        );
-    }
-    let msgs = messages(&name);
-    assert!(
-        msgs.iter().any(|(l, m)| {
-            *l == log::Level::Error
-                && (m.contains(&format!("'{param}'")) || m.contains(&format!("`{param}`")))
-        }),
-        "no error naming '{param}': {msgs:?}"
-    );
-}
-
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    rejects("ramp_duration", 0.0);
-    rejects("ramp_duration_back", -2.0);
-    rejects("level_pitch", 2.0);
-    rejects("altitude_kp", -1.0);
-    rejects("sample_period", 0.0);
-    rejects("max_tilt", f64::NAN);
+    rejects_parameter("linear_transition", "ramp_duration", 0.0);
+    rejects_parameter("linear_transition", "ramp_duration_back", -2.0);
+    rejects_parameter("linear_transition", "level_pitch", 2.0);
+    rejects_parameter("linear_transition", "altitude_kp", -1.0);
+    rejects_parameter("linear_transition", "sample_period", 0.0);
+    rejects_parameter("linear_transition", "max_tilt", f64::NAN);
     // Within its declared range but below thrust_accel_min (1 m/s²): refused at initialization.
-    rejects("thrust_accel_max", 0.5);
+    rejects_parameter("linear_transition", "thrust_accel_max", 0.5);
 }

@@ -35,19 +35,12 @@ fn input(k: usize) -> (NavState, f64) {
     )
 }
 
-fn set<I: Common>(imp: &Fmi2Import, inst: &mut I, base: &str, values: &[f64]) {
-    let names: Vec<String> = (1..=values.len()).map(|i| format!("{base}[{i}]")).collect();
-    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    inst.set_real(&vrs(imp, &refs), values)
-        .unwrap_or_else(|e| panic!("set {base}: {e:?}"));
-}
-
 fn set_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, k: usize) {
     let (s, airspeed) = input(k);
     let q = s.attitude.quaternion();
-    set(imp, inst, "position", s.position.as_slice());
-    set(imp, inst, "velocity", s.velocity.as_slice());
-    set(imp, inst, "attitude", &[q.w, q.i, q.j, q.k]);
+    set_vector(imp, inst, "position", s.position.as_slice());
+    set_vector(imp, inst, "velocity", s.velocity.as_slice());
+    set_vector(imp, inst, "attitude", &[q.w, q.i, q.j, q.k]);
     inst.set_real(&[vr(imp, "airspeed")], &[airspeed]).unwrap();
 }
 
@@ -177,36 +170,17 @@ fn tecs_me_time_events_sample_the_same_sequence() {
     }
 }
 
-fn rejects(param: &str, value: f64) {
-    let imp = import("tecs");
-    let name = format!("tecs_bad_{}", param.replace(['[', ']'], "_"));
-    let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
-    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
-        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-        assert!(
-            Common::exit_initialization_mode(&mut inst).is_err(),
-            "{param} = {value} accepted"
-        );
-    }
-    let msgs = messages(&name);
-    assert!(
-        msgs.iter().any(|(l, m)| *l == log::Level::Error
-            && (m.contains(&format!("'{param}'")) || m.contains(&format!("`{param}`")))),
-        "no error naming '{param}': {msgs:?}"
-    );
-}
-
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    rejects("time_constant", 0.0);
-    rejects("integrator_gain_throttle", -0.1);
-    rejects("speed_weight", 3.0);
-    rejects("thrust_trim", 40.0);
-    rejects("pitch_max", -1.0);
-    rejects("radius", 0.0);
-    rejects("direction", 0.5);
-    rejects("l1_period", f64::NAN);
-    rejects("sample_period", 0.0);
-    rejects("airspeed_setpoint", -5.0);
-    rejects("attitude_gain[3]", -1.0);
+    rejects_parameter("tecs", "time_constant", 0.0);
+    rejects_parameter("tecs", "integrator_gain_throttle", -0.1);
+    rejects_parameter("tecs", "speed_weight", 3.0);
+    rejects_parameter("tecs", "thrust_trim", 40.0);
+    rejects_parameter("tecs", "pitch_max", -1.0);
+    rejects_parameter("tecs", "radius", 0.0);
+    rejects_parameter("tecs", "direction", 0.5);
+    rejects_parameter("tecs", "l1_period", f64::NAN);
+    rejects_parameter("tecs", "sample_period", 0.0);
+    rejects_parameter("tecs", "airspeed_setpoint", -5.0);
+    rejects_parameter("tecs", "attitude_gain[3]", -1.0);
 }

@@ -50,18 +50,6 @@ fn pitot() -> SensorParams {
     }
 }
 
-fn set<I: Common>(imp: &Fmi2Import, inst: &mut I, base: &str, values: &[f64]) {
-    let names: Vec<String> = (1..=values.len()).map(|i| format!("{base}[{i}]")).collect();
-    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-    inst.set_real(&vrs(imp, &refs), values)
-        .unwrap_or_else(|e| panic!("set {base}: {e:?}"));
-}
-
-fn quat(q: &UnitQuaternion<f64>) -> [f64; 4] {
-    let q = q.quaternion();
-    [q.w, q.i, q.j, q.k]
-}
-
 /// The estimator's inputs at sample `k`: the true velocity and attitude, the library pitot.
 fn sample(k: usize) -> AirspeedSample {
     let x = truth(k);
@@ -73,8 +61,8 @@ fn sample(k: usize) -> AirspeedSample {
 }
 
 fn set_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, s: &AirspeedSample) {
-    set(imp, inst, "velocity", s.velocity.as_slice());
-    set(imp, inst, "attitude", &quat(&s.attitude));
+    set_vector(imp, inst, "velocity", s.velocity.as_slice());
+    set_vector(imp, inst, "attitude", &wxyz(&s.attitude));
     inst.set_real(&[vr(imp, "airspeed")], &[s.airspeed])
         .unwrap();
 }
@@ -272,9 +260,9 @@ fn sensors_pitot_is_the_library_reading() {
         .unwrap();
     let set_truth = |cs: &mut _, k: usize| {
         let x = truth(k);
-        set(&imp, cs, "velocity", x.velocity.as_slice());
-        set(&imp, cs, "attitude", &quat(&x.attitude));
-        set(&imp, cs, "wind", WIND.as_slice());
+        set_vector(&imp, cs, "velocity", x.velocity.as_slice());
+        set_vector(&imp, cs, "attitude", &wxyz(&x.attitude));
+        set_vector(&imp, cs, "wind", WIND.as_slice());
     };
     set_truth(&mut cs, 0);
     FmiInstance::enter_initialization_mode(&mut cs, None, 0.0, None).unwrap();
@@ -299,32 +287,13 @@ fn sensors_pitot_is_the_library_reading() {
     assert!((mean - (10.0 * 0.2_f64.cos() + 0.1)).abs() < 0.1, "{mean}");
 }
 
-fn rejects(id: &str, param: &str, value: f64) {
-    let imp = import(id);
-    let name = format!("{id}_bad_{param}");
-    let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
-    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
-        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
-        assert!(
-            Common::exit_initialization_mode(&mut inst).is_err(),
-            "{id}: {param} = {value} accepted"
-        );
-    }
-    let msgs = messages(&name);
-    assert!(
-        msgs.iter()
-            .any(|(l, m)| *l == log::Level::Error && m.contains(&format!("'{param}'"))),
-        "{id}: no error naming '{param}': {msgs:?}"
-    );
-}
-
 #[test]
 fn bad_parameters_are_refused_by_name() {
-    rejects("wind_estimator", "process_noise", -0.1);
-    rejects("wind_estimator", "airspeed_noise_std", 0.0);
-    rejects("wind_estimator", "initial_std", f64::NAN);
-    rejects("wind_estimator", "airspeed_min", -1.0);
-    rejects("wind_estimator", "sample_period", 0.0);
-    rejects("sensors", "airspeed_std", -0.2);
-    rejects("sensors", "airspeed_bias", f64::INFINITY);
+    rejects_parameter("wind_estimator", "process_noise", -0.1);
+    rejects_parameter("wind_estimator", "airspeed_noise_std", 0.0);
+    rejects_parameter("wind_estimator", "initial_std", f64::NAN);
+    rejects_parameter("wind_estimator", "airspeed_min", -1.0);
+    rejects_parameter("wind_estimator", "sample_period", 0.0);
+    rejects_parameter("sensors", "airspeed_std", -0.2);
+    rejects_parameter("sensors", "airspeed_bias", f64::INFINITY);
 }

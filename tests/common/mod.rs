@@ -97,3 +97,47 @@ pub fn messages(instance: &str) -> Vec<(log::Level, String)> {
         .map(|(_, l, m)| (*l, m.clone()))
         .collect()
 }
+
+/// Set the Real vector `base[1]` … `base[n]` of `inst` to `values`.
+pub fn set_vector<I: fmi::fmi2::instance::Common>(
+    imp: &Fmi2Import,
+    inst: &mut I,
+    base: &str,
+    values: &[f64],
+) {
+    let names: Vec<String> = (1..=values.len()).map(|i| format!("{base}[{i}]")).collect();
+    let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+    inst.set_real(&vrs(imp, &refs), values)
+        .unwrap_or_else(|e| panic!("set {base}: {e:?}"));
+}
+
+/// A quaternion as the `(w, x, y, z)` of an `attitude[4]` variable.
+pub fn wxyz(q: &nalgebra::UnitQuaternion<f64>) -> [f64; 4] {
+    let q = q.quaternion();
+    [q.w, q.i, q.j, q.k]
+}
+
+/// The unit `id` refuses the Real parameter `param` = `value`: by `fmi2SetReal` or at
+/// `fmi2ExitInitializationMode`, with an error message that names it (quoted '…' or `…`).
+pub fn rejects_parameter(id: &str, param: &str, value: f64) {
+    use fmi::fmi2::instance::Common;
+    use fmi::traits::FmiInstance;
+    let imp = import(id);
+    let name = format!("{id}_bad_{}", param.replace(['[', ']', ','], "_"));
+    let mut inst = imp.instantiate_cs(&name, false, true).unwrap();
+    if inst.set_real(&[vr(&imp, param)], &[value]).is_ok() {
+        FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+        assert!(
+            Common::exit_initialization_mode(&mut inst).is_err(),
+            "{id}: {param} = {value} accepted"
+        );
+    }
+    let msgs = messages(&name);
+    assert!(
+        msgs.iter().any(|(l, m)| {
+            *l == log::Level::Error
+                && (m.contains(&format!("'{param}'")) || m.contains(&format!("`{param}`")))
+        }),
+        "{id}: no error naming '{param}': {msgs:?}"
+    );
+}

@@ -19,18 +19,15 @@ pub struct Flown {
     pub altitude_error: Vec<(f64, f64)>,
 }
 
-/// The altitude-error series of the scenario in `file`, flown into `run_dir`: read back from
-/// its `results.csv` against its recorded reference. `None` for a scenario without a recorded
-/// reference or without its results.
-pub fn altitude_error_series(file: &Path, run_dir: &Path) -> Option<Vec<(f64, f64)>> {
-    let scenario = Scenario::load(file).ok()?;
+/// The altitude-error series of `scenario`'s recording against its recorded reference.
+/// `None` for a scenario without a recorded reference.
+pub fn altitude_error_series(scenario: &Scenario, rec: &Recording) -> Option<Vec<(f64, f64)>> {
     let spec = scenario.reference.as_ref()?;
     if spec.kind != ReferenceKind::Recorded {
         return None;
     }
     let reference = Reference::recorded(&spec.component, spec.source.as_deref()?);
-    let rec = Recording::read_csv(&run_dir.join("results.csv")).ok()?;
-    summary::altitude_errors(&rec, &reference)
+    summary::altitude_errors(rec, &reference)
 }
 
 /// The comparisons by name, each with its flights in report order.

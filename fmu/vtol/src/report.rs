@@ -93,7 +93,11 @@ pub fn report_with(
     let mut flown = Vec::new();
     for (i, file) in files.iter().enumerate() {
         let started = Instant::now();
-        let (summary, error) = fly(file, out);
+        let Flight {
+            summary,
+            error,
+            altitude_error,
+        } = fly(file, out);
         let elapsed_s = started.elapsed().as_secs_f64();
         progress(&Progress {
             index: i + 1,
@@ -103,9 +107,7 @@ pub fn report_with(
             elapsed_s,
             error: error.as_deref(),
         });
-        if let Some(s) = summary.as_ref().filter(|s| s.comparison.is_some())
-            && let Some(series) = compare::altitude_error_series(file, &out.join(&s.scenario))
-        {
+        if let (Some(s), Some(series)) = (&summary, altitude_error) {
             flown.push(compare::Flown {
                 summary: s.clone(),
                 altitude_error: series,
@@ -139,22 +141,39 @@ pub fn report_with(
 
 /// Fly one scenario into `out/<name>/`: its summary (if one was written) and the error
 /// that makes it a failed report entry (not loaded, an output not written).
-fn fly(file: &Path, out: &Path) -> (Option<Summary>, Option<String>) {
+/// One scenario flown by [`fly`].
+struct Flight {
+    summary: Option<Summary>,
+    /// What makes it a failed report entry (not loaded, an output not written).
+    error: Option<String>,
+    /// `(t, h_ref − h)` of a scenario in a comparison, from its recording in memory.
+    altitude_error: Option<Vec<(f64, f64)>>,
+}
+
+fn fly(file: &Path, out: &Path) -> Flight {
     // The directory is the scenario's name, which report.md links; a file that does not parse
     // fails in `run` below and leaves its summary under the file's stem.
-    let name = Scenario::load(file).map(|s| s.name).unwrap_or_else(|_| {
-        file.file_stem()
-            .unwrap_or_default()
-            .to_string_lossy()
-            .into_owned()
-    });
+    let scenario = Scenario::load(file).ok();
+    let name = scenario
+        .as_ref()
+        .map(|s| s.name.clone())
+        .unwrap_or_else(|| {
+            file.file_stem()
+                .unwrap_or_default()
+                .to_string_lossy()
+                .into_owned()
+        });
     let request = RunRequest {
         target: file.to_path_buf(),
         out_dir: Some(out.join(&name)),
         ..Default::default()
     };
     match run(&request) {
-        Err(e) => (None, Some(e.to_string())),
+        Err(e) => Flight {
+            summary: None,
+            error: Some(e.to_string()),
+            altitude_error: None,
+        },
         Ok(r) => {
             let error = if r.run.is_none() {
                 Some(format!(
@@ -167,7 +186,16 @@ fn fly(file: &Path, out: &Path) -> (Option<Summary>, Option<String>) {
                     .or(r.plot_error.as_ref())
                     .map(ToString::to_string)
             };
-            (Some(r.summary), error)
+            let altitude_error = scenario
+                .as_ref()
+                .filter(|s| s.comparison.is_some())
+                .zip(r.run.as_ref())
+                .and_then(|(s, run)| compare::altitude_error_series(s, &run.recording));
+            Flight {
+                summary: Some(r.summary),
+                error,
+                altitude_error,
+            }
         }
     }
 }
