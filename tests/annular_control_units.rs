@@ -13,6 +13,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::traits::{FmiInstance, FmiStatus};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector4};
 use vtol_controllers::annular::attitude::{AttitudeInputs, AttitudeParams, attitude_control};
+use vtol_controllers::annular::cascade::CascadeGains;
 use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
 use vtol_controllers::annular::inner_allocation::{
     InnerAllocation, InnerAllocationParams, InnerInputs,
@@ -518,7 +519,9 @@ struct PositionLibrary {
 
 impl PositionLibrary {
     fn new() -> Self {
-        let d = PositionParams::default();
+        let d = CascadeGains::for_vehicle(&AnnularParams::white())
+            .unwrap()
+            .position;
         // The unit's parameterization: k_pp = f², k_pi = f³, integral bound on the term.
         let (fp, fi) = (d.kp.sqrt(), d.ki.cbrt());
         let ki = fi * fi * fi;
@@ -604,6 +607,7 @@ impl PositionLibrary {
             }
             Err(_) => {
                 self.hold = true;
+                self.iterations = 0;
                 status = 1;
             }
         }
@@ -1057,6 +1061,20 @@ fn inner_allocation_use_hover_allocation_outputs_omega_h() {
         );
         assert_eq!(g[0..4], g[4..8]);
     }
+    // Algorithm 1 does not run: no iterations, the residual Omega_H leaves (as the library's
+    // AllocationMode::Hover reports it).
+    assert_eq!(get_int(&imp, &mut inst, "iterations"), 0);
+    let u = inner_reread(&inner_inputs(1100));
+    let hover = model
+        .model()
+        .hover_solution(&model.model().problem(&u).unwrap());
+    let residual = get1(&imp, &mut inst, "residual");
+    assert!(
+        (residual - hover.relative_residual).abs() <= 1e-12 * (1.0 + residual),
+        "{residual} vs {}",
+        hover.relative_residual
+    );
+    assert!(residual > 1e-3, "Omega_H solves (52) in cruise: {residual}");
     // The Algorithm 1 solution of the same command differs in cruise.
     let mut normal = imp.instantiate_cs("inner_normal", false, true).unwrap();
     set_inner_inputs(&imp, &mut normal, &inner_inputs(1100));

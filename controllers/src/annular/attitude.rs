@@ -180,11 +180,13 @@ impl AttitudeParams {
         Ok(p)
     }
 
-    /// Default design for an inertia: tilt 12 rad/s, twist 4 rad/s, damping 0.8 (the paper
-    /// gives no gains; tilt well inside the motor loop of [`super::motor`], twist slower as it
-    /// is only a comfort axis for this symmetric vehicle).
+    /// Default design for an inertia: tilt 16 rad/s, twist 4 rad/s, damping 0.8 (the paper
+    /// gives no gains; tilt four times the position loop of
+    /// [`CascadeGains::for_vehicle`](super::cascade::CascadeGains::for_vehicle) and well inside
+    /// the motor loop of [`super::motor`], twist slower as it is only a comfort axis for this
+    /// symmetric vehicle).
     pub fn for_inertia(inertia: Matrix3<f64>) -> Result<Self, AnnularError> {
-        Self::design(inertia, 12.0, 4.0, 0.8)
+        Self::design(inertia, 16.0, 4.0, 0.8)
     }
 
     /// [`for_inertia`](Self::for_inertia) with the inertia of a `vtol_models::annular` vehicle

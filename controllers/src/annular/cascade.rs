@@ -5,20 +5,40 @@
 //! One [`Cascade::step`] runs, in order and all at the same fixed controller period
 //! (default 2 ms = the 500 Hz fast thread of the paper's §4):
 //!
-//! 1. position PID (36) ([`super::position`]) → `a_cmd`;
-//! 2. outer allocation (37)–(43) on `a_cmd` ([`super::outer_allocation`]) → `T^cmd`, `R_{B^cmd}`;
-//! 3. feed-forward §3.4: the outer allocation again on `a_ref` → `R_{B^ref}`, backward
-//!    differenced, low-passed and bounded ([`super::feedforward`]) → `ω_ref`, `ω̇_ref`;
-//! 4. tilt-prioritized attitude law (48) ([`super::attitude`]) → `τ^cmd`;
-//! 5. inner allocation ([`super::inner_allocation`]): Algorithm 1 warm-started from the
-//!    previous step's solution carried to the new command by a Newton predictor
-//!    ([`AllocationMode::Algorithm1`]), or the hover solution Ω_H of
-//!    (61) ([`AllocationMode::Hover`], the comparison of Fig. 14) → `Ω^cmd`;
-//! 6. motor PI (69) ([`super::motor`]) → motor voltages.
+//! 0. wind observer ([`super::wind_observer`], the paper's §6 extension) → `ŵ`;
+//! 1. the outer loop ([`super::outer_loop`], the block the `annular_position_control` unit
+//!    runs too): position PID (36) → `a_cmd`; outer allocation (37)–(43) on `a_cmd` →
+//!    `T^cmd`, `R_{B^cmd}`; the same on `a_ref` → `R_{B^ref}`, backward differenced,
+//!    low-passed and bounded ([`super::feedforward`]) → `ω_ref`, `ω̇_ref`; both allocations
+//!    for the air velocity `v_ref − ŵ`;
+//! 2. tilt-prioritized attitude law (48) ([`super::attitude`]) → `τ^cmd`;
+//! 3. inner allocation ([`super::inner_allocation`], the block of the
+//!    `annular_inner_allocation` unit): Algorithm 1 warm-started by a Newton predictor, a
+//!    torque the rotors cannot give scaled back along its direction
+//!    ([`AllocationMode::Algorithm1`]), or the hover solution Ω_H of (61)
+//!    ([`AllocationMode::Hover`], the comparison of Fig. 14) → `Ω^cmd`;
+//! 4. motor PI (69) ([`super::motor`]) → motor voltages.
 //!
 //! The paper runs every law of §3 in the one 500 Hz thread; so does this block. The
-//! bandwidths are nested apart instead: position 4 rad/s, tilt 16 rad/s, motor 120 rad/s
-//! ([`CascadeGains::for_vehicle`]); the paper reports no gains.
+//! bandwidths are nested apart instead; the paper reports no gains.
+//!
+//! # Every gain and limit, and why
+//! [`CascadeGains::for_vehicle`] is the one place the defaults come from; the unit crates
+//! take their parameter defaults from it.
+//!
+//! | block | gain or limit | value | why |
+//! |---|---|---|---|
+//! | position (36) | triple pole | 4 rad/s (`k_pp` 48, `k_pi` 64, `k_pd` 12) | 1.0 / 1.8 cm RMS on the calm line / circle; 5–6 rad/s saturates the rotors in gusts |
+//! | position (36) | integral bound | 2 m·s per axis (128 m/s² of integral term) | anti-windup; the wind estimate, not the integrator, carries the wind |
+//! | position (36) | feedback bound | 1 g, conditional integration | keeps `a_cmd` inside the reachable set of (41) at 10 m/s |
+//! | outer (37)–(43) | thrust range | 0–25 N (Fig. 12) | the rotors' range |
+//! | outer (37)–(43) | knot smoothing | 0.15 rad | the wing fit's knots (7.7° and 47° on the white lift curve, 64° on its drag) would make α^cmd and the differenced rates jump |
+//! | feed-forward §3.4 | low-pass, bound | 20 ms, 30 rad/s² | the kinks of the fit in the differenced `R_{B^ref}` |
+//! | attitude (48) | tilt, twist, damping | 16, 4 rad/s, 0.8 | four times the position loop; twist is a comfort axis by symmetry |
+//! | inner (63) | tolerance, cap | 1e-6, 50 | below the model's accuracy; ≤ 3 iterations warm-started in calm air |
+//! | inner (63) | torque margin | each rotor ≥ √0.1 of its torque-free speed | a torque no rotor set gives is scaled back along its direction, the thrust kept |
+//! | motor (69) | speed loop | 120 rad/s, integral zero on the motor pole | well inside 500 Hz, well above the tilt loop |
+//! | wind observer | `l`, `k_w`, `λ`, bound | 25, 5, 0.3 1/s, 15 m/s, at 500 Hz | a 2 s gust followed with 0.2 s lag; held where `‖∂a/∂w‖` < 0.3 1/s (hover); at the cascade's rate, as its steps would be steps of the command |
 //!
 //! If the outer allocation reports [`AnnularError::OutOfReach`] the previous `T^cmd`,
 //! `R_{B^cmd}` are held and the position integrator is frozen on the next sample (the
@@ -29,8 +49,9 @@
 //! tests), the controller sampled every `control_period` (zero-order hold on the voltages),
 //! in the wind of [`Disturbances`] (mean plus 1-cosine gusts, [`Gust`]) and with the wing's
 //! colored coefficient noise (17)–(18) (`vtol_models::annular::noise`). The controller
-//! measures the true state (no estimator; the paper's EKF is not modelled) and, as §3.3
-//! assumes, knows nothing of the wind.
+//! measures the true state (no estimator; the paper's EKF is not modelled); the wind it
+//! learns only through its observer (set [`CascadeGains::wind_observer`] to `None` for the
+//! paper's still-air allocations of §3.3).
 
 use std::f64::consts::TAU;
 
@@ -42,23 +63,19 @@ use vtol_models::annular::noise::WingNoise;
 use vtol_models::annular::params::AnnularParams;
 
 use super::attitude::{AttitudeController, AttitudeInputs, AttitudeParams};
-use super::feedforward::{FeedForwardRates, FeedForwardShaping};
+use super::feedforward::FeedForwardShaping;
 use super::inner_allocation::{InnerAllocation, InnerAllocationParams, InnerInputs};
 use super::motor::{MotorController, MotorGains, MotorInputs};
-use super::outer_allocation::{OuterAllocation, OuterAllocationParams, OuterInputs, OuterOutput};
-use super::position::{PositionController, PositionInputs, PositionParams};
+use super::outer_allocation::OuterAllocationParams;
+use super::outer_loop::{OuterLoop, OuterLoopInputs, OuterLoopStatus};
+use super::position::PositionParams;
 use super::trajectory::SetPoint;
-use super::{AnnularError, check_param, check_scalar, check_vec3, hover_attitude, invalid_input};
+use super::wind_observer::{WindObserver, WindObserverParams};
+use super::{
+    AnnularError, check_param, check_quat, check_scalar, check_vec3, hover_attitude, invalid_input,
+};
 
-/// Which inner allocation turns `(τ^cmd, T^cmd)` into rotor speeds.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-pub enum AllocationMode {
-    /// Algorithm 1 (63), warm-started from the previous step's solution (§3.6).
-    #[default]
-    Algorithm1,
-    /// The standard quadrotor hover allocation Ω_H (61), ignoring the axial flow (Fig. 14).
-    Hover,
-}
+pub use super::inner_allocation::AllocationMode;
 
 /// Gains and settings of every block, and the controller period.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -80,13 +97,18 @@ pub struct CascadeGains {
     /// Low-pass and bound on the feed-forward rates of §3.4, against the kinks of the wing
     /// fit ([`FeedForwardShaping`]).
     pub feedforward: FeedForwardShaping,
+    /// The wind estimate the allocations use ([`super::wind_observer`]); `None` is the
+    /// paper's still-air assumption `v_{A/I} ≈ 0` of §3.3.
+    pub wind_observer: Option<WindObserverParams>,
 }
 
 impl CascadeGains {
-    /// The gains used for the §5 flights (the paper reports none): position triple pole at
-    /// 4 rad/s ([`PositionParams::design`]), tilt 16 / twist 4 rad/s with damping 0.8
-    /// ([`AttitudeParams::design`]), motor speed loop 120 rad/s ([`MotorGains::design`]),
-    /// Algorithm 1 to 1e-6 (50 iterations at most), heading 0, period 2 ms (500 Hz).
+    /// The gains used for the §5 flights (the paper reports none; the table of the module
+    /// doc gives each with its reason): position triple pole at 4 rad/s
+    /// ([`PositionParams::design`]), tilt 16 / twist 4 rad/s with damping 0.8
+    /// ([`AttitudeParams::for_vehicle`]), motor speed loop 120 rad/s
+    /// ([`MotorGains::for_vehicle`]), Algorithm 1 to 1e-6 (50 iterations at most), the wind
+    /// observer's defaults ([`WindObserverParams::default`]), heading 0, period 2 ms (500 Hz).
     ///
     /// Tuning (straight line and circle of `tests/annular_flights.rs`): at 2 rad/s the
     /// position RMS is 6 cm (line) / 11 cm (circle) in calm air, at 3 rad/s 2.3 / 4.0 cm, at
@@ -96,12 +118,13 @@ impl CascadeGains {
         Ok(Self {
             position: PositionParams::design(4.0)?,
             outer: OuterAllocationParams::from_vehicle(vehicle),
-            attitude: AttitudeParams::design(vehicle.inertia, 16.0, 4.0, 0.8)?,
+            attitude: AttitudeParams::for_vehicle(vehicle)?,
             inner: InnerAllocationParams::default(),
-            motor: MotorGains::design(vehicle, 120.0)?,
+            motor: MotorGains::for_vehicle(vehicle)?,
             heading: 0.0,
             control_period: 0.002,
             feedforward: FeedForwardShaping::default(),
+            wind_observer: Some(WindObserverParams::default()),
         })
     }
 }
@@ -119,6 +142,20 @@ pub struct MeasuredState {
     pub angular_velocity: Vector3<f64>,
     /// `Ω̂_i` magnitudes, rad/s.
     pub rotor_speed: Vector4<f64>,
+}
+
+impl MeasuredState {
+    /// `Err(NonFinite)` naming the first non-finite field.
+    pub fn check(&self) -> Result<(), AnnularError> {
+        check_vec3("position", &self.position)?;
+        check_vec3("velocity", &self.velocity)?;
+        check_quat("attitude", &self.attitude)?;
+        check_vec3("angular_velocity", &self.angular_velocity)?;
+        if !self.rotor_speed.iter().all(|w| w.is_finite()) {
+            return Err(super::non_finite("rotor_speed", self.rotor_speed));
+        }
+        Ok(())
+    }
 }
 
 impl From<&AnnularState> for MeasuredState {
@@ -167,23 +204,24 @@ pub struct CascadeOutput {
     /// Ω_H², clamped at 0): no exact allocation exists, the residual cannot reach the
     /// tolerance.
     pub inner_saturated: bool,
+    /// The factor Algorithm 1 scaled the torque by to keep every rotor's thrust ≥ 0
+    /// ([`InnerOutput::torque_scale`](super::inner_allocation::InnerOutput)).
+    pub torque_scale: f64,
     /// The outer allocation was out of reach this step (previous command held).
     pub out_of_reach: bool,
+    /// The wind the allocations assumed, world NED, m/s.
+    pub wind_estimate: Vector3<f64>,
 }
 
 /// The cascade of §3 with all its state (integrators, warm starts, differencing history).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Cascade {
     gains: CascadeGains,
-    mode: AllocationMode,
-    position: PositionController,
-    outer: OuterAllocation,
-    outer_ref: OuterAllocation,
-    feedforward: FeedForwardRates,
+    outer: OuterLoop,
     attitude: AttitudeController,
     inner: InnerAllocation,
     motor: MotorController,
-    hold_integrator: bool,
+    wind_observer: Option<WindObserver>,
 }
 
 impl Cascade {
@@ -196,16 +234,15 @@ impl Cascade {
         check_param("control_period", gains.control_period, true)?;
         check_scalar("heading", gains.heading)?;
         Ok(Self {
-            position: PositionController::new(gains.position)?,
-            outer: OuterAllocation::new(gains.outer)?,
-            outer_ref: OuterAllocation::new(gains.outer)?,
-            feedforward: FeedForwardRates::with_shaping(gains.feedforward)?,
+            outer: OuterLoop::new(gains.position, gains.outer, gains.feedforward)?,
             attitude: AttitudeController::new(gains.attitude)?,
-            inner: InnerAllocation::new(vehicle.clone(), gains.inner)?,
+            inner: InnerAllocation::new(vehicle.clone(), gains.inner)?.with_mode(mode),
+            wind_observer: gains
+                .wind_observer
+                .map(|p| WindObserver::new(vehicle.clone(), p))
+                .transpose()?,
             motor: MotorController::new(vehicle, gains.motor)?,
-            hold_integrator: false,
             gains,
-            mode,
         })
     }
 
@@ -220,7 +257,7 @@ impl Cascade {
     }
 
     pub fn mode(&self) -> AllocationMode {
-        self.mode
+        self.inner.mode()
     }
 
     /// The controller period, s.
@@ -230,29 +267,12 @@ impl Cascade {
 
     /// Forget all state: integrators, warm starts, the feed-forward history.
     pub fn reset(&mut self) {
-        self.position.reset();
         self.outer.reset();
-        self.outer_ref.reset();
-        self.feedforward.reset();
         self.attitude.reset();
         self.inner.reset();
         self.motor.reset();
-        self.hold_integrator = false;
-    }
-
-    /// Outer allocation with hold-on-failure: `(output, out_of_reach)`.
-    fn allocate(
-        block: &mut OuterAllocation,
-        dt: f64,
-        inputs: &OuterInputs,
-    ) -> Result<(OuterOutput, bool), AnnularError> {
-        match block.step(dt, inputs) {
-            Ok(o) => Ok((o, false)),
-            Err(e @ AnnularError::OutOfReach { .. }) => match block.previous() {
-                Some(prev) => Ok((*prev, true)),
-                None => Err(e),
-            },
-            Err(e) => Err(e),
+        if let Some(o) = &mut self.wind_observer {
+            o.reset();
         }
     }
 
@@ -266,117 +286,74 @@ impl Cascade {
         measured: &MeasuredState,
     ) -> Result<CascadeOutput, AnnularError> {
         check_scalar("t", t)?;
-        // (36).
-        let pos = self.position.step(
+        measured.check()?;
+        let wind = match &mut self.wind_observer {
+            Some(observer) => observer.step(dt, measured)?.wind,
+            None => Vector3::zeros(),
+        };
+        // (36)–(43) and §3.4.
+        let outer = self.outer.step(
             dt,
-            &PositionInputs {
-                position_ref: set_point.position,
-                velocity_ref: set_point.velocity,
-                acceleration_ref: set_point.acceleration,
+            &OuterLoopInputs {
+                set_point: *set_point,
+                heading: self.gains.heading,
                 position: measured.position,
                 velocity: measured.velocity,
-                hold_integrator: self.hold_integrator,
+                wind,
             },
         )?;
-        // (37)–(43) on a_cmd.
-        let (outer, out_of_reach) = Self::allocate(
-            &mut self.outer,
-            dt,
-            &OuterInputs {
-                velocity_ref: set_point.velocity,
-                acceleration: pos.acceleration_cmd,
-                heading: self.gains.heading,
-            },
-        )?;
-        self.hold_integrator = out_of_reach;
-        // §3.4: the same on a_ref, differenced.
-        let (outer_ref, _) = Self::allocate(
-            &mut self.outer_ref,
-            dt,
-            &OuterInputs {
-                velocity_ref: set_point.velocity,
-                acceleration: set_point.acceleration,
-                heading: self.gains.heading,
-            },
-        )?;
-        let rates = self.feedforward.step(dt, &outer_ref.attitude)?;
         // (48).
         let att = self.attitude.step(
             dt,
             &AttitudeInputs {
                 attitude: measured.attitude,
                 angular_velocity: measured.angular_velocity,
-                attitude_cmd: outer.attitude,
-                attitude_ref: outer_ref.attitude,
-                angular_velocity_ref: rates.angular_velocity,
-                angular_acceleration_ref: rates.angular_acceleration,
+                attitude_cmd: outer.attitude_cmd,
+                attitude_ref: outer.attitude_ref,
+                angular_velocity_ref: outer.angular_velocity_ref,
+                angular_acceleration_ref: outer.angular_acceleration_ref,
             },
         )?;
-        // (49)–(63).
-        let inner_inputs = InnerInputs {
-            torque: att.torque,
-            thrust: outer.thrust,
-            velocity_ref: set_point.velocity,
-            attitude_cmd: outer.attitude,
-        };
-        let (speed_cmd, hover_speeds, iterations, predictor_steps, residual, converged, saturated) =
-            match self.mode {
-                AllocationMode::Algorithm1 => {
-                    let o = self.inner.step(dt, &inner_inputs)?;
-                    (
-                        o.rotor_speeds,
-                        o.hover_speeds,
-                        o.iterations,
-                        o.predictor_steps,
-                        o.relative_residual,
-                        o.converged,
-                        o.saturated,
-                    )
-                }
-                AllocationMode::Hover => {
-                    let model = self.inner.model();
-                    let w = model.hover_allocation(&att.torque, outer.thrust)?;
-                    let problem = model.problem(&inner_inputs)?;
-                    let r = problem.b - problem.a * w;
-                    let nb = problem.b.norm();
-                    let res = (w.component_mul(&w) - r).norm() / if nb > 0.0 { nb } else { 1.0 };
-                    let saturated = problem.hover_squared.iter().any(|&x| x < 0.0);
-                    (
-                        w,
-                        w,
-                        0,
-                        0,
-                        res,
-                        res <= self.gains.inner.tolerance,
-                        saturated,
-                    )
-                }
-            };
+        // (49)–(63), or Ω_H (61).
+        let inner = self.inner.step(
+            dt,
+            &InnerInputs {
+                torque: att.torque,
+                thrust: outer.thrust_cmd,
+                velocity_ref: outer.air_velocity_ref,
+                attitude_cmd: outer.attitude_cmd,
+            },
+        )?;
         // (69).
         let motor = self.motor.step(
             dt,
             &MotorInputs {
-                speed_cmd,
+                speed_cmd: inner.rotor_speeds,
                 speed: measured.rotor_speed,
-                air_velocity: MotorInputs::air_velocity(&set_point.velocity, &outer.attitude)?,
+                air_velocity: MotorInputs::air_velocity(
+                    &outer.air_velocity_ref,
+                    &outer.attitude_cmd,
+                )?,
             },
         )?;
         Ok(CascadeOutput {
             motor_voltage: motor.voltage,
-            acceleration_cmd: pos.acceleration_cmd,
-            attitude_cmd: outer.attitude,
-            attitude_ref: outer_ref.attitude,
-            angle_of_attack_cmd: outer.angle_of_attack,
-            thrust_cmd: outer.thrust,
+            acceleration_cmd: outer.acceleration_cmd,
+            attitude_cmd: outer.attitude_cmd,
+            attitude_ref: outer.attitude_ref,
+            angle_of_attack_cmd: outer.angle_of_attack_cmd,
+            thrust_cmd: outer.thrust_cmd,
             torque_cmd: att.torque,
-            rotor_speed_cmd: speed_cmd,
-            hover_speeds,
-            inner_iterations: iterations,
-            inner_predictor_steps: predictor_steps,
-            inner_residual: residual,
-            inner_converged: converged,
-            inner_saturated: saturated,
-            out_of_reach,
+            rotor_speed_cmd: inner.rotor_speeds,
+            hover_speeds: inner.hover_speeds,
+            inner_iterations: inner.iterations,
+            inner_predictor_steps: inner.predictor_steps,
+            inner_residual: inner.relative_residual,
+            inner_converged: inner.converged,
+            inner_saturated: inner.saturated,
+            torque_scale: inner.torque_scale,
+            out_of_reach: outer.status == OuterLoopStatus::OutOfReach,
+            wind_estimate: wind,
         })
     }
 }
@@ -485,11 +462,17 @@ pub struct Sample {
     /// Tilt angle (71) of `R_{B^cmd}`, rad.
     pub tilt_cmd: f64,
     pub attitude: UnitQuaternion<f64>,
+    /// Body rate `ω`, body, rad/s.
+    pub angular_velocity: Vector3<f64>,
     /// Rotor speeds, rad/s.
     pub rotor_speed: Vector4<f64>,
     /// `Ω^cmd`, rad/s.
     pub rotor_speed_cmd: Vector4<f64>,
     pub thrust_cmd: f64,
+    /// `a_cmd` (36), world NED, m/s².
+    pub acceleration_cmd: Vector3<f64>,
+    /// `R_{B^cmd}` (43).
+    pub attitude_cmd: UnitQuaternion<f64>,
     /// `τ^cmd` (48), body, N·m.
     pub torque_cmd: Vector3<f64>,
     /// Ω_H (61) of the command, rad/s.
@@ -499,9 +482,13 @@ pub struct Sample {
     pub inner_residual: f64,
     /// See [`CascadeOutput::inner_saturated`].
     pub inner_saturated: bool,
+    /// See [`CascadeOutput::torque_scale`].
+    pub torque_scale: f64,
     pub out_of_reach: bool,
     /// Wind at this instant, world NED, m/s.
     pub wind: Vector3<f64>,
+    /// The cascade's estimate of it ([`CascadeOutput::wind_estimate`]), m/s.
+    pub wind_estimate: Vector3<f64>,
 }
 
 impl Sample {
@@ -572,17 +559,22 @@ pub fn simulate<F: Fn(f64) -> SetPoint>(
             tilt: super::tilt_angle(&x.attitude),
             tilt_cmd: super::tilt_angle(&out.attitude_cmd),
             attitude: x.attitude,
+            angular_velocity: x.angular_velocity,
             rotor_speed: x.rotor_speed,
             rotor_speed_cmd: out.rotor_speed_cmd,
             thrust_cmd: out.thrust_cmd,
+            acceleration_cmd: out.acceleration_cmd,
+            attitude_cmd: out.attitude_cmd,
             torque_cmd: out.torque_cmd,
             hover_speeds: out.hover_speeds,
             inner_iterations: out.inner_iterations,
             inner_predictor_steps: out.inner_predictor_steps,
             inner_residual: out.inner_residual,
             inner_saturated: out.inner_saturated,
+            torque_scale: out.torque_scale,
             out_of_reach: out.out_of_reach,
             wind: disturbances.wind(t),
+            wind_estimate: out.wind_estimate,
         });
         if k == n_ctrl {
             break;

@@ -52,6 +52,22 @@ use super::{
 /// ≈ 5e-5, which f needs 4–5 iterations to bring to 1e-6; two leave ≈ 1e-9.
 pub const PREDICTOR_JUMP: f64 = 2e-3;
 
+/// Share of the torque-free radicand of (63) each rotor keeps when the torque is scaled back
+/// ([`InnerAllocationModel::feasible_torque_scale`]): a rotor is never commanded below about
+/// √0.1 ≈ 32 % of the speed the thrust alone would give it, so the speed loop keeps some
+/// authority and the residual of (52) can still reach the tolerance.
+pub const TORQUE_MARGIN: f64 = 0.1;
+
+/// Which inner allocation turns `(τ^cmd, T^cmd)` into rotor speeds.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub enum AllocationMode {
+    /// Algorithm 1 (63), warm-started from the previous step's solution (§3.6).
+    #[default]
+    Algorithm1,
+    /// The standard quadrotor hover allocation Ω_H (61), ignoring the axial flow (Fig. 14).
+    Hover,
+}
+
 /// Solver settings of Algorithm 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerAllocationParams {
@@ -141,6 +157,14 @@ pub struct InnerOutput {
     pub saturated: bool,
     /// The hover allocation Ω_H (61) of the same command, for comparison (Fig. 13–14).
     pub hover_speeds: Vector4<f64>,
+    /// The factor the commanded torque was scaled by to keep every rotor's thrust ≥ 0
+    /// ([`InnerAllocation`]); 1 = as commanded.
+    #[serde(default = "unit_scale")]
+    pub torque_scale: f64,
+}
+
+fn unit_scale() -> f64 {
+    1.0
 }
 
 /// The model behind Algorithm 1: the vehicle plus `C⁻¹` and the pieces of `C⁻¹D` and
@@ -341,7 +365,67 @@ impl InnerAllocationModel {
             converged: residual <= self.params.tolerance,
             saturated,
             hover_speeds,
+            torque_scale: 1.0,
         }
+    }
+
+    /// The hover allocation Ω_H (61) of `problem` as an output, for [`AllocationMode::Hover`]:
+    /// no iteration, the residual of (52) it leaves (how far off it is in oblique flow), and
+    /// `saturated` where an entry of Ω_H² is negative (clamped at 0).
+    pub fn hover_solution(&self, problem: &InnerProblem) -> InnerOutput {
+        let w = problem.hover_squared.map(|x| x.max(0.0).sqrt());
+        let radicand = problem.b - problem.a * w;
+        let residual = Self::residual(problem, &w, &radicand);
+        InnerOutput {
+            rotor_speeds: w,
+            iterations: 0,
+            predictor_steps: 0,
+            relative_residual: residual,
+            converged: residual <= self.params.tolerance,
+            saturated: problem.hover_squared.iter().any(|&x| x < 0.0),
+            hover_speeds: w,
+            torque_scale: 1.0,
+        }
+    }
+
+    /// `problem` with its commanded torque scaled by `scale`: (52) is affine in `τ`, so only
+    /// `b` and `Ω_H²` change, by `(scale − 1) C⁻¹ [τ; 0]`.
+    fn scale_torque(
+        &self,
+        problem: &InnerProblem,
+        torque: &Vector3<f64>,
+        scale: f64,
+    ) -> InnerProblem {
+        let shift = self.c_inv * Vector4::new(torque.x, torque.y, torque.z, 0.0) * (scale - 1.0);
+        InnerProblem {
+            b: problem.b + shift,
+            hover_squared: problem.hover_squared + shift,
+            ..*problem
+        }
+    }
+
+    /// The largest `s ∈ [0, 1]` for which every radicand of (63) at `rotor_speeds`,
+    /// `b₀ + s C⁻¹[τ; 0] − AΩ` (`b₀` the torque-free part), keeps the margin
+    /// [`TORQUE_MARGIN`]` · b₀`: the commanded torque shrunk along its own direction until no
+    /// rotor is asked for negative thrust, the thrust kept (thrust priority, as quadrotor
+    /// mixers desaturate). 0 if the thrust alone is infeasible.
+    pub fn feasible_torque_scale(
+        &self,
+        problem: &InnerProblem,
+        torque: &Vector3<f64>,
+        rotor_speeds: &Vector4<f64>,
+    ) -> f64 {
+        let by_torque = self.c_inv * Vector4::new(torque.x, torque.y, torque.z, 0.0);
+        let torque_free = problem.b - by_torque;
+        let radicand_free = torque_free - problem.a * rotor_speeds;
+        (0..4).fold(1.0f64, |s, i| {
+            let need = TORQUE_MARGIN * torque_free[i] - radicand_free[i];
+            if by_torque[i] < 0.0 && need > s * by_torque[i] {
+                s.min((need / by_torque[i]).max(0.0))
+            } else {
+                s
+            }
+        })
     }
 
     /// Prepares and solves; `initial` defaults to the hover solution (as in Fig. 13).
@@ -420,18 +504,30 @@ impl InnerAllocationModel {
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerAllocation {
     model: InnerAllocationModel,
+    mode: AllocationMode,
     previous: Option<Vector4<f64>>,
 }
 
 impl InnerAllocation {
+    /// Algorithm 1 ([`AllocationMode::Algorithm1`]).
     pub fn new(
         vehicle: AnnularParams,
         params: InnerAllocationParams,
     ) -> Result<Self, AnnularError> {
         Ok(Self {
             model: InnerAllocationModel::new(vehicle, params)?,
+            mode: AllocationMode::Algorithm1,
             previous: None,
         })
+    }
+
+    /// The same block allocating by `mode`.
+    pub fn with_mode(self, mode: AllocationMode) -> Self {
+        Self { mode, ..self }
+    }
+
+    pub fn mode(&self) -> AllocationMode {
+        self.mode
     }
 
     pub fn model(&self) -> &InnerAllocationModel {
@@ -443,17 +539,45 @@ impl InnerAllocation {
         self.previous = None;
     }
 
-    /// One sample.
+    /// One sample. In [`AllocationMode::Hover`] the output is Ω_H
+    /// ([`InnerAllocationModel::hover_solution`]) and Algorithm 1 does not run. In
+    /// [`AllocationMode::Algorithm1`] a torque no rotor set can give at this thrust is first
+    /// scaled back along its direction ([`InnerAllocationModel::feasible_torque_scale`] at the
+    /// predicted speeds, `torque_scale` < 1); the radicands are then clamped only if that
+    /// prediction was off (`saturated`).
     pub fn step(&mut self, dt: f64, inputs: &InnerInputs) -> Result<InnerOutput, AnnularError> {
         check_dt(dt)?;
-        let problem = self.model.problem(inputs)?;
-        let (start, predictor_steps) = match self.previous {
-            Some(p) => self.model.newton_predictor(&problem, &p),
+        let mut problem = self.model.problem(inputs)?;
+        if self.mode == AllocationMode::Hover {
+            return Ok(self.model.hover_solution(&problem));
+        }
+        let predict = |problem: &InnerProblem| match self.previous {
+            Some(p) => self.model.newton_predictor(problem, &p),
             None => (problem.hover_squared.map(|x| x.max(0.0).sqrt()), 0),
         };
+        let (mut start, mut predictor_steps) = predict(&problem);
+        // The scale is found at the predicted speeds, which move with it: where the solution
+        // still saturates, it is found again at that solution (a few rounds at most).
+        let mut scale = 1.0;
+        let mut out = self.model.solve(&problem, &start);
+        for _ in 0..4 {
+            let torque = inputs.torque * scale;
+            let s = self.model.feasible_torque_scale(&problem, &torque, &start);
+            if s < 1.0 {
+                problem = self.model.scale_torque(&problem, &torque, s);
+                scale *= s;
+                (start, predictor_steps) = predict(&problem);
+                out = self.model.solve(&problem, &start);
+            }
+            if !out.saturated {
+                break;
+            }
+            start = out.rotor_speeds;
+        }
         let out = InnerOutput {
             predictor_steps,
-            ..self.model.solve(&problem, &start)
+            torque_scale: scale,
+            ..out
         };
         self.previous = Some(out.rotor_speeds);
         Ok(out)

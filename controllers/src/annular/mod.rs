@@ -39,8 +39,11 @@ pub mod feedforward;
 pub mod inner_allocation;
 pub mod motor;
 pub mod outer_allocation;
+pub mod outer_loop;
 pub mod position;
 pub mod trajectory;
+pub mod wind_observer;
+pub mod wind_sweep;
 
 use nalgebra::{UnitQuaternion, Vector3};
 

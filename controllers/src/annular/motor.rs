@@ -69,16 +69,16 @@ impl MotorGains {
         })
     }
 
-    /// [`design`](Self::design) at 100 rad/s (speed loop ≈ 10 ms, well inside the attitude
-    /// loop and well below the 500 Hz sampling of the paper's fast thread; the paper gives no
-    /// gains).
+    /// [`design`](Self::design) at 120 rad/s (speed loop ≈ 8 ms, well inside the 16 rad/s
+    /// attitude loop and well below the 500 Hz sampling of the paper's fast thread; the paper
+    /// gives no gains).
     pub fn for_vehicle(vehicle: &AnnularParams) -> Result<Self, AnnularError> {
-        Self::design(vehicle, 100.0)
+        Self::design(vehicle, 120.0)
     }
 
-    /// Range of `kp`, V·s/rad (the white vehicle's design: 0.033).
+    /// Range of `kp`, V·s/rad (the white vehicle's design: 0.040).
     pub const KP: Range = 0.0..=1e3;
-    /// Range of `ki`, V/rad (the design: 0.89; the `annular_motor_control` unit's
+    /// Range of `ki`, V/rad (the design: 1.07; the `annular_motor_control` unit's
     /// `kp / integral_time` with `integral_time` ≥ 1 µs).
     pub const KI: Range = 0.0..=1e9;
 

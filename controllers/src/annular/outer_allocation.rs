@@ -86,8 +86,9 @@ use super::{
 /// that one piece rarely holds two roots of `g`).
 pub const MAX_PIECE_WIDTH: f64 = 0.1;
 
-/// Default [`OuterAllocationParams::knot_smoothing`]: 0.05 rad (2.9°), below half the
-/// smallest knot spacing of Table 2's fits (0 to α_{l,0} = 0.135 rad, white wing).
+/// Default [`OuterAllocationParams::knot_smoothing`]: 0.15 rad (8.6°), capped per knot at
+/// 0.45 × the distance to the next knot (so at α_{l,0} = 0.135 rad of the white wing, where
+/// the next knot is 0 by symmetry, the zone is narrower).
 pub const DEFAULT_KNOT_SMOOTHING: f64 = 0.15;
 
 /// Pieces per smoothed knot zone `[k − w, k + w]`: the chords' slope steps are 1/32 of the

@@ -447,6 +447,16 @@ pub mod motor_propeller {
     }
 }
 
+/// Logs `message` as a warning the first time only (`warned` remembers it, per instance and
+/// per kind of event): a sampled unit that meets the same condition every sample reports it
+/// once, with "(reported once)" appended.
+pub fn warn_once(warned: &mut bool, log: &fmu_export::Log, message: &str) {
+    if !*warned {
+        log.warning(&format!("{message} (reported once)"));
+        *warned = true;
+    }
+}
+
 /// An attitude quaternion input `(w, x, y, z)` at `vr`, normalized. A zero quaternion — what a
 /// master that starts every connector at 0 sends on its first step (ARCHITECTURE.md §4.8) — reads
 /// as the identity with one warning per instance (`warned` remembers it).

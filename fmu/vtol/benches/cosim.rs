@@ -5,7 +5,7 @@
 //! of Lu §8.4 (`aerobatic_loop_ideal.toml`, 17.3 s, MPC position weight 900), the same way.
 //!
 //! `cosim/annular_straight_line` and `cosim/annular_circle`: the annular-wing closed loop of Gill &
-//! D'Andrea §3 (annular_wing.ssd, 9 FMUs, 1 ms step), the whole sec. 5 straight line (14 s) and
+//! D'Andrea §3 (annular_wing.ssd, 10 FMUs, 1 ms step), the whole sec. 5 straight line (14 s) and
 //! circle (23 s) as flown there (`annular_*_section5.toml`: wind, gust, coloured noise on).
 //!
 //! `cosim/plant_1s`: the tail-sitter plant system (dynamics, aero, wind; 22 connections), one

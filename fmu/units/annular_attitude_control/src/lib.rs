@@ -14,7 +14,7 @@
 //! Sampled at `sample_period` (500 Hz); the torque is held between samples. `K_D` is diagonal,
 //! `K_D = diag(J_xx d_x, J_yy d_y, J_zz d_z)` with the rate-damping frequencies `d = rate_damping`
 //! (the unit table of the export layer has no N·m·s/rad); the defaults are the library's
-//! design for the white vehicle (tilt 12 rad/s, twist 4 rad/s, damping 0.8).
+//! design for the white vehicle (tilt 16 rad/s, twist 4 rad/s, damping 0.8, the library cascade's).
 //!
 //! # Value references
 //! | vr | variable | causality |
@@ -162,7 +162,7 @@ impl Unit for AttitudeControl {
         .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J symmetric positive definite)"))
         .var(real("k_tilt", K_TILT, "N.m").parameter().start(p.k_tilt).range(&AttitudeParams::GAIN).describe("Tilt gain k_p,tilt of (48); must be > 0"))
         .var(real("k_twist", K_TWIST, "N.m").parameter().start(p.k_twist).range(&AttitudeParams::GAIN).describe("Twist gain k_p,psi of (48); must be > 0"))
-        .var(real("rate_damping", RATE_DAMPING, "1/s").parameter().starts(&d).range(&AttitudeParams::RATE_DAMPING).components(XYZ).describe("Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta omega: tilt 12 rad/s, twist 4 rad/s, zeta 0.8); must be > 0"))
+        .var(real("rate_damping", RATE_DAMPING, "1/s").parameter().starts(&d).range(&AttitudeParams::RATE_DAMPING).components(XYZ).describe("Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta omega: tilt 16 rad/s, twist 4 rad/s, zeta 0.8); must be > 0"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -196,17 +196,10 @@ impl Unit for AttitudeControl {
     }
 }
 
-fn warn_once(flag: &mut bool, log: &Log, message: &str) {
-    if !*flag {
-        log.warning(message);
-        *flag = true;
-    }
-}
-
 impl AttitudeControl {
     fn sample(&mut self, t: f64, v: &mut Values, log: &Log) {
         let attitude = quat_input(v, ATTITUDE).unwrap_or_else(|| {
-            warn_once(
+            unit_params::warn_once(
                 &mut self.warned_attitude,
                 log,
                 "input 'attitude' is the zero quaternion; using the identity attitude",
@@ -214,7 +207,7 @@ impl AttitudeControl {
             UnitQuaternion::identity()
         });
         let attitude_cmd = quat_input(v, ATTITUDE_CMD).unwrap_or_else(|| {
-            warn_once(
+            unit_params::warn_once(
                 &mut self.warned_attitude_cmd,
                 log,
                 "input 'attitude_cmd' is the zero quaternion; using the identity attitude",
@@ -222,7 +215,7 @@ impl AttitudeControl {
             UnitQuaternion::identity()
         });
         let attitude_ref = quat_input(v, ATTITUDE_REF).unwrap_or_else(|| {
-            warn_once(
+            unit_params::warn_once(
                 &mut self.warned_attitude_ref,
                 log,
                 "input 'attitude_ref' is the zero quaternion; using attitude_cmd",
@@ -246,12 +239,10 @@ impl AttitudeControl {
                 v.set_integer(STATUS, 0);
             }
             Err(e) => {
-                warn_once(
+                unit_params::warn_once(
                     &mut self.warned_failed,
                     log,
-                    &format!(
-                        "attitude law at t = {t} s: {e}; holding the last torque (reported once)"
-                    ),
+                    &format!("attitude law at t = {t} s: {e}; holding the last torque"),
                 );
                 v.set_integer(STATUS, 1);
             }

@@ -6,10 +6,16 @@
 //! (`predictor_steps`; the solution is kept in the unit state, so FMU state get/set restores
 //! it); the first sample starts from the hover solution Ω_H (61).
 //!
+//! The unit runs the library's `InnerAllocation` block, as the library cascade does: a torque
+//! that no rotor speeds give at the commanded thrust is first scaled back along its direction
+//! until every rotor keeps some thrust (`torque_scale` < 1; thrust priority, as quadrotor
+//! mixers desaturate), and the radicands of (63) are clamped only if that was not enough
+//! (`saturated`).
+//!
 //! `hover_rotor_speed` is Ω_H of the same command, the "standard hover model" of Fig. 14. With
-//! `use_hover_allocation` the unit outputs Ω_H as `rotor_speed_cmd` instead (Algorithm 1 still
-//! runs, so `iterations`, `residual` and `converged` describe its solution, and the warm start
-//! stays ready): this is the comparison of Fig. 14.
+//! `use_hover_allocation` the unit outputs Ω_H as `rotor_speed_cmd` instead and Algorithm 1
+//! does not run (`iterations` 0; `residual` and `converged` then tell how far Ω_H is from
+//! solving (52)): this is the comparison of Fig. 14, reported as the library reports it.
 //!
 //! Sampled at `sample_period` (500 Hz); outputs held between samples. A zero `attitude_cmd` is
 //! read as the identity with a warning; a failed sample (an input so large that (52)
@@ -30,6 +36,7 @@
 //! | 31 | `saturated` (Boolean) | discrete output |
 //! | 32 | `status` (Integer: 0 ok, 1 failed, held) | discrete output |
 //! | 33 | `predictor_steps` (Integer) | discrete output |
+//! | 34 | `torque_scale` (the commanded torque's share allocated) | discrete output |
 //! | 50 | `sample_period` s | parameter |
 //! | 51 | `vehicle` (Integer: 0 white, 1 blue) | parameter |
 //! | 52 | `air_density` kg/m³ | parameter |
@@ -41,13 +48,13 @@ use fmu_export::{
     Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, boolean, export_fmi2, integer,
     real,
 };
-use nalgebra::{Quaternion, UnitQuaternion, Vector3, Vector4};
+use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use unit_params::Ranged;
 use vtol_controllers::annular::AnnularError;
 use vtol_controllers::annular::hover_attitude;
 use vtol_controllers::annular::inner_allocation::{
-    InnerAllocation, InnerAllocationParams, InnerInputs,
+    AllocationMode, InnerAllocation, InnerAllocationParams, InnerInputs,
 };
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient};
 use vtol_models::limits;
@@ -69,6 +76,7 @@ pub const SATURATED: Vr = 31;
 pub const STATUS: Vr = 32;
 /// Integer.
 pub const PREDICTOR_STEPS: Vr = 33;
+pub const TORQUE_SCALE: Vr = 34;
 pub const SAMPLE_PERIOD: Vr = 50;
 /// Integer.
 pub const VEHICLE: Vr = 51;
@@ -116,7 +124,6 @@ fn lib_error(e: &AnnularError) -> Error {
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct InnerAllocationUnit {
     allocation: InnerAllocation,
-    use_hover: bool,
     period: f64,
     clock: SampleClock,
     warned_attitude: bool,
@@ -142,14 +149,15 @@ impl Unit for InnerAllocationUnit {
         )
         .var(real("torque_cmd", TORQUE_CMD, "N.m").input().vector(3).range(&limits::MOMENT).components(XYZ).describe("Commanded body torque tau^cmd (from annular_attitude_control), body frame"))
         .var(real("thrust_cmd", THRUST_CMD, "N").input().start(p.mass * p.gravity.z).range(&limits::FORCE).describe("Commanded collective thrust T^cmd (from annular_position_control) (default: hover m g)"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity v_ref, world NED (or the estimated velocity): the air velocity through the rotors and over the wing is -R_cmd^T v_ref (no wind)"))
+        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity relative to the air, world NED (annular_position_control.air_velocity_ref = v_ref - wind estimate; or v_ref for the paper's still air): the air velocity through the rotors and over the wing is -R_cmd^T velocity_ref"))
         .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Commanded attitude R_B^cmd, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
         .var(out("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").starts(&[w_h; 4]).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd: the Algorithm 1 solution, or Omega_H if use_hover_allocation"))
         .var(out("hover_rotor_speed", HOVER_ROTOR_SPEED, "rad/s").starts(&[w_h; 4]).components(ROTORS).describe("Hover allocation Omega_H = sqrt(C^-1 [tau; T]) of eq. (61), negative squares clamped to 0 (Fig. 14's standard hover model)"))
-        .var(out("residual", RESIDUAL, "1").describe("Relative residual of (52) at the Algorithm 1 solution, |W*W + C^-1 D W - b| / |b|"))
-        .var(integer("iterations", ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Applications of the fixed-point map (63) at the last sample (0 if the warm start already met the tolerance)"))
+        .var(out("residual", RESIDUAL, "1").describe("Relative residual of (52) at rotor_speed_cmd, |W*W + C^-1 D W - b| / |b|"))
+        .var(integer("iterations", ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Applications of the fixed-point map (63) at the last sample (0 if the warm start already met the tolerance, or with use_hover_allocation)"))
         .var(boolean("converged", CONVERGED, true).discrete_output().depends_on(inputs.clone()).describe("Algorithm 1 met the tolerance within max_iterations"))
-        .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A radicand of (63) was clamped at zero (a rotor asked for negative thrust)"))
+        .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A radicand of (63) was clamped at zero (a rotor asked for negative thrust even after the torque was scaled back; with use_hover_allocation: an entry of Omega_H^2 was negative)"))
+        .var(out("torque_scale", TORQUE_SCALE, "1").start(1.0).describe("Factor the commanded torque was scaled by so that every rotor keeps thrust >= 0 at the commanded thrust (1 = as commanded)"))
         .var(integer("predictor_steps", PREDICTOR_STEPS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton steps of (52) that carried the previous solution to this sample's command before the iterations (0 at the first sample, 2 after a jump of the command)"))
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 ok; 1 the sample failed (inputs so large that (52) overflows): outputs held"))
         .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz); must be > 0"))
@@ -157,7 +165,7 @@ impl Unit for InnerAllocationUnit {
         .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the propeller and wing models; must be > 0"))
         .var(real("tolerance", TOLERANCE, "1").parameter().start(s.tolerance).range(&InnerAllocationParams::TOLERANCE).describe("Stop when the relative residual of (52) is at most this; must be > 0"))
         .var(integer("max_iterations", MAX_ITERATIONS, s.max_iterations as i32).min(1.0).max(*InnerAllocationParams::MAX_ITERATIONS.end() as f64).describe("At most this many applications of (63) per sample"))
-        .var(boolean("use_hover_allocation", USE_HOVER_ALLOCATION, false).describe("Output the hover allocation Omega_H (61) as rotor_speed_cmd instead of the Algorithm 1 solution (the comparison of Fig. 14)"))
+        .var(boolean("use_hover_allocation", USE_HOVER_ALLOCATION, false).describe("Output the hover allocation Omega_H (61) as rotor_speed_cmd instead of the Algorithm 1 solution, Algorithm 1 not run (the comparison of Fig. 14)"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -168,11 +176,16 @@ impl Unit for InnerAllocationUnit {
                 "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
             )));
         }
+        let mode = if v.boolean(USE_HOVER_ALLOCATION) {
+            AllocationMode::Hover
+        } else {
+            AllocationMode::Algorithm1
+        };
         let allocation = InnerAllocation::new(vehicle_params(v)?, solver_params(v)?)
-            .map_err(|e| lib_error(&e))?;
+            .map_err(|e| lib_error(&e))?
+            .with_mode(mode);
         Ok(InnerAllocationUnit {
             allocation,
-            use_hover: v.boolean(USE_HOVER_ALLOCATION),
             period,
             clock: SampleClock::new(setup.start_time, period),
             warned_attitude: false,
@@ -206,12 +219,8 @@ impl InnerAllocationUnit {
         };
         match self.allocation.step(self.period, &inputs) {
             Ok(o) => {
-                let cmd: Vector4<f64> = if self.use_hover {
-                    o.hover_speeds
-                } else {
-                    o.rotor_speeds
-                };
-                v.set_array(ROTOR_SPEED_CMD, cmd.as_slice());
+                v.set_array(ROTOR_SPEED_CMD, o.rotor_speeds.as_slice());
+                v.set_real(TORQUE_SCALE, o.torque_scale);
                 v.set_array(HOVER_ROTOR_SPEED, o.hover_speeds.as_slice());
                 v.set_real(RESIDUAL, o.relative_residual);
                 v.set_integer(ITERATIONS, o.iterations as i32);

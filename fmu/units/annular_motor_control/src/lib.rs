@@ -11,7 +11,7 @@
 //! Sampled at `sample_period` (1 kHz); voltages held between samples. Gains: the export
 //! layer's unit table has no V/rad, so the PI is given by `kp` (V·s/rad, declared as the
 //! equal SI unit N·m/A) and the integral time `integral_time = k_p / k_i` (s). The defaults
-//! are the library's design for the white vehicle (100 rad/s speed bandwidth, the integral
+//! are the library's design for the white vehicle (120 rad/s speed bandwidth, the integral
 //! zero cancelling the motor pole at hover).
 //!
 //! # Value references
@@ -152,7 +152,7 @@ impl Unit for MotorControl {
         .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs).describe("0 ok; 1 the sample failed (inputs so large that (69) overflows): voltages held"))
         .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (1 kHz); must be > 0"))
         .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the feed-forward (propeller torque, Table 3): 0 = white, 1 = blue"))
-        .var(real("kp", KP, "N.m/A").parameter().start(g.kp).range(&MotorGains::KP).describe("Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 100 rad/s speed bandwidth, white vehicle)"))
+        .var(real("kp", KP, "N.m/A").parameter().start(g.kp).range(&MotorGains::KP).describe("Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 120 rad/s speed bandwidth, white vehicle)"))
         .var(real("integral_time", INTEGRAL_TIME, "s").parameter().start(g.kp / g.ki).range(&INTEGRAL_TIME_RANGE).describe("Integral time k_p/k_i of eq. (69): k_i = kp / integral_time, V/rad (default: the motor time constant at hover, cancelling its pole); must be > 0"))
         .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).range(&limits::MOTOR_CONSTANT).describe("Motor constant K_m of the feed-forward (= V.s/rad); must be > 0"))
         .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).range(&limits::MOTOR_RESISTANCE).describe("Motor resistance R_m of the feed-forward; must be > 0"))

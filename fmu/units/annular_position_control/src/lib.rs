@@ -12,14 +12,20 @@
 //! events). Each sample uses `dt = sample_period`, also the first one (at the start time),
 //! whose feed-forward rates are zero (nothing to difference yet).
 //!
-//! A commanded force outside the reach of (41) (Fig. 12) is not an error: the last good
-//! command is held, `allocation_status` reports it, the PID integrator is frozen on the next
-//! sample, and a warning is logged once. Likewise a reference force out of reach holds the
-//! reference attitude and rates (that sample is then missing from the backward differences:
-//! the next rate is formed over one period from the last good reference attitude).
+//! The unit runs the library's `OuterLoop` (`vtol_controllers::annular::outer_loop`), the
+//! block the library cascade runs too, so the sequencing and the rules on failure are the
+//! library's: a commanded force outside the reach of (41) (Fig. 12) holds the last good
+//! command, freezes the PID integrator on the next sample and is reported in
+//! `allocation_status` (a warning logged once); a reference force out of reach holds the
+//! reference attitude and rates (that sample is then missing from the backward differences).
 //!
-//! The paper gives no gains. The defaults are the library's: a triple pole at −2 rad/s
-//! (`k_pp = 12 1/s²`, `k_pi = 8 1/s³`, `k_pd = 6 1/s`). The export layer's unit table has no
+//! `wind_estimate` (from `annular_wind_observer`) sets the air velocity of both allocations,
+//! `v_ref − ŵ`, output as `air_velocity_ref` for `annular_inner_allocation` and
+//! `annular_motor_control`; left at 0 it is the paper's still-air assumption (§3.3).
+//!
+//! The paper gives no gains. The defaults are the library cascade's
+//! (`CascadeGains::for_vehicle`): a triple pole at −4 rad/s (`k_pp = 48 1/s²`,
+//! `k_pi = 64 1/s³`, `k_pd = 12 1/s`). The export layer's unit table has no
 //! 1/s² or 1/s³, so `k_pp` and `k_pi` are given by their roots: `k_pp = kp_frequency²`,
 //! `k_pi = ki_frequency³` (both in 1/s); likewise the integrator bound (m·s in the library) is
 //! given as the bound on the integral *term*, `max_integral_accel = k_pi · integral_limit`.
@@ -33,6 +39,7 @@
 //! | 9 | `heading_ref` rad (twist ψ_ref) | input |
 //! | 10–12 | `position[3]` m, NED | input |
 //! | 13–15 | `velocity[3]` m/s, NED | input |
+//! | 16–18 | `wind_estimate[3]` m/s, NED | input |
 //! | 20–23 | `attitude_cmd[4]` (w, x, y, z), body → NED | discrete output |
 //! | 24 | `thrust_cmd` N | discrete output |
 //! | 25–27 | `angular_velocity_ref[3]` rad/s, body of B_ref | discrete output |
@@ -43,6 +50,7 @@
 //! | 37–39 | `acceleration_cmd[3]` m/s², NED, eq. (36) | discrete output |
 //! | 40 | `allocation_iterations` (Integer) | discrete output |
 //! | 41 | `allocation_status` (Integer, see [`STATUS_OK`] …) | discrete output |
+//! | 42–44 | `air_velocity_ref[3]` m/s, NED (`v_ref − ŵ`) | discrete output |
 //! | 50 | `sample_period` s | parameter |
 //! | 51 | `kp_frequency` 1/s (`k_pp = kp_frequency²`) | parameter |
 //! | 52 | `ki_frequency` 1/s (`k_pi = ki_frequency³`) | parameter |
@@ -66,11 +74,12 @@ use fmu_export::{
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 use unit_params::Ranged;
-use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
-use vtol_controllers::annular::outer_allocation::{
-    OuterAllocation, OuterAllocationParams, OuterInputs,
-};
-use vtol_controllers::annular::position::{PositionController, PositionInputs, PositionParams};
+use vtol_controllers::annular::cascade::CascadeGains;
+use vtol_controllers::annular::feedforward::FeedForwardShaping;
+use vtol_controllers::annular::outer_allocation::OuterAllocationParams;
+use vtol_controllers::annular::outer_loop::{OuterLoop, OuterLoopInputs, OuterLoopStatus};
+use vtol_controllers::annular::position::PositionParams;
+use vtol_controllers::annular::trajectory::SetPoint;
 use vtol_controllers::annular::{AnnularError, hover_attitude};
 use vtol_models::annular::AnnularParams;
 use vtol_models::limits;
@@ -81,6 +90,7 @@ pub const ACCELERATION_REF: Vr = 6;
 pub const HEADING_REF: Vr = 9;
 pub const POSITION: Vr = 10;
 pub const VELOCITY: Vr = 13;
+pub const WIND_ESTIMATE: Vr = 16;
 pub const ATTITUDE_CMD: Vr = 20;
 pub const THRUST_CMD: Vr = 24;
 pub const ANGULAR_VELOCITY_REF: Vr = 25;
@@ -93,6 +103,7 @@ pub const ACCELERATION_CMD: Vr = 37;
 pub const ALLOCATION_ITERATIONS: Vr = 40;
 /// Integer.
 pub const ALLOCATION_STATUS: Vr = 41;
+pub const AIR_VELOCITY_REF: Vr = 42;
 pub const SAMPLE_PERIOD: Vr = 50;
 pub const KP_FREQUENCY: Vr = 51;
 pub const KI_FREQUENCY: Vr = 52;
@@ -113,11 +124,11 @@ pub const MAX_FEEDFORWARD_ANGULAR_ACCELERATION: Vr = 66;
 pub const KNOT_SMOOTHING: Vr = 67;
 
 /// `allocation_status`: both allocations solved.
-pub const STATUS_OK: i32 = 0;
+pub const STATUS_OK: i32 = OuterLoopStatus::Solved as i32;
 /// The commanded force is out of reach of (41): command held, integrator frozen next sample.
-pub const STATUS_OUT_OF_REACH: i32 = 1;
+pub const STATUS_OUT_OF_REACH: i32 = OuterLoopStatus::OutOfReach as i32;
 /// The reference force (on `a_ref`) is out of reach: reference attitude and rates held.
-pub const STATUS_REFERENCE_OUT_OF_REACH: i32 = 2;
+pub const STATUS_REFERENCE_OUT_OF_REACH: i32 = OuterLoopStatus::ReferenceOutOfReach as i32;
 /// Any other failure (an input so large that (36) overflows): everything held.
 pub const STATUS_FAILED: i32 = 3;
 
@@ -215,16 +226,9 @@ fn write_quat(v: &mut Values, vr: Vr, q: &UnitQuaternion<f64>) {
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct PositionControl {
-    position: PositionController,
-    /// Allocation of the commanded acceleration (36): thrust and commanded attitude.
-    command: OuterAllocation,
-    /// Allocation of the reference acceleration: the reference attitude of §3.4.
-    reference: OuterAllocation,
-    feedforward: FeedForwardRates,
+    outer: OuterLoop,
     period: f64,
     clock: SampleClock,
-    /// The command allocation failed last sample: freeze the PID integrator.
-    hold_integrator: bool,
     warned_out_of_reach: bool,
     warned_reference: bool,
     warned_failed: bool,
@@ -233,12 +237,11 @@ pub struct PositionControl {
 impl Unit for PositionControl {
     fn model_info() -> ModelInfo {
         let p = AnnularParams::white();
-        let pp = PositionParams::default();
-        let alloc = OuterAllocationParams::from_vehicle(&p);
-        let ff = FeedForwardShaping::default();
+        let gains = CascadeGains::for_vehicle(&p).expect("valid default design");
+        let (pp, alloc, ff) = (gains.position, gains.outer, gains.feedforward);
         let hover = hover_attitude(0.0);
         let hq = hover.quaternion();
-        let inputs: Vec<Vr> = (POSITION_REF..VELOCITY + 3).collect();
+        let inputs: Vec<Vr> = (POSITION_REF..WIND_ESTIMATE + 3).collect();
         let out = |name: &str, vr: Vr, unit: &'static str| {
             real(name, vr, unit)
                 .discrete_output()
@@ -254,19 +257,21 @@ impl Unit for PositionControl {
         .var(real("heading_ref", HEADING_REF, "rad").input().start(0.0).range(&limits::HEADING).describe("Desired twist psi_ref: heading of i_B once untilted, from north toward east"))
         .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).describe("Estimated position, world NED"))
         .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Estimated velocity, world NED"))
+        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind estimate w (velocity of the air), world NED, from annular_wind_observer: the allocations take the air velocity v_ref - w; 0 is the paper's still-air assumption (sec. 3.3)"))
         .var(out("attitude_cmd", ATTITUDE_CMD, "1").starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Commanded attitude R_B^cmd as a quaternion (w, x, y, z), body to world NED, eq. (43)"))
         .var(out("thrust_cmd", THRUST_CMD, "N").start(p.mass * p.gravity.z).describe("Commanded collective thrust T^cmd along k_B, eq. (41)-(42)"))
         .var(out("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").vector(3).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref (sec. 3.4, backward differencing on SO(3))"))
         .var(out("angular_acceleration_ref", ANGULAR_ACCELERATION_REF, "rad/s2").vector(3).components(XYZ).describe("Feed-forward angular acceleration in the reference body frame B_ref (sec. 3.4)"))
         .var(out("angle_of_attack_cmd", ANGLE_OF_ATTACK_CMD, "rad").display_unit("deg").describe("Commanded angle of attack alpha^cmd of the allocation (41)-(43)"))
-        .var(out("airspeed", AIRSPEED, "m/s").describe("Airspeed of the allocation, |v_ref| (no wind)"))
+        .var(out("airspeed", AIRSPEED, "m/s").describe("Airspeed of the allocation, |v_ref - wind_estimate|"))
         .var(out("attitude_ref", ATTITUDE_REF, "1").starts(&[hq.w, hq.i, hq.j, hq.k]).components(WXYZ).describe("Reference attitude R_B^ref (the allocation run on a_ref, sec. 3.4), quaternion (w, x, y, z); for annular_attitude_control.attitude_ref"))
         .var(out("acceleration_cmd", ACCELERATION_CMD, "m/s2").vector(3).components(NED).describe("Commanded acceleration a_cmd of the PID eq. (36), world NED"))
+        .var(out("air_velocity_ref", AIR_VELOCITY_REF, "m/s").vector(3).components(NED).describe("Reference velocity relative to the air, v_ref - wind_estimate, world NED: the air velocity of every allocation; for annular_inner_allocation.velocity_ref and annular_motor_control.velocity"))
         .var(integer("allocation_iterations", ALLOCATION_ITERATIONS, 0).discrete_output().depends_on(inputs.clone()).describe("Newton/bisection steps of the command allocation at the last sample"))
         .var(integer("allocation_status", ALLOCATION_STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 solved; 1 commanded force out of reach of (41) (command held, integrator frozen next sample); 2 reference force out of reach (reference attitude and rates held); 3 other failure (all held)"))
         .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz, the paper's fast thread); must be > 0"))
-        .var(real("kp_frequency", KP_FREQUENCY, "1/s").parameter().start(pp.kp.sqrt()).range(&GAIN_FREQUENCY).describe("Square root of the proportional gain: k_pp = kp_frequency^2 (1/s^2), eq. (36) (default 12 1/s^2: triple pole at -2 rad/s)"))
-        .var(real("ki_frequency", KI_FREQUENCY, "1/s").parameter().start(pp.ki.cbrt()).range(&GAIN_FREQUENCY).describe("Cube root of the integral gain: k_pi = ki_frequency^3 (1/s^3), eq. (36) (default 8 1/s^3)"))
+        .var(real("kp_frequency", KP_FREQUENCY, "1/s").parameter().start(pp.kp.sqrt()).range(&GAIN_FREQUENCY).describe("Square root of the proportional gain: k_pp = kp_frequency^2 (1/s^2), eq. (36) (default 48 1/s^2: triple pole at -4 rad/s)"))
+        .var(real("ki_frequency", KI_FREQUENCY, "1/s").parameter().start(pp.ki.cbrt()).range(&GAIN_FREQUENCY).describe("Cube root of the integral gain: k_pi = ki_frequency^3 (1/s^3), eq. (36) (default 64 1/s^3)"))
         .var(real("kd", KD, "1/s").parameter().start(pp.kd).range(&PositionParams::KD).describe("Derivative (velocity) gain k_pd of eq. (36)"))
         .var(real("max_integral_accel", MAX_INTEGRAL_ACCEL, "m/s2").parameter().start(pp.ki * pp.integral_limit).min(0.0).max(*limits::ACCELERATION.end()).describe("Bound on each component of the integral term k_pi * int(p_ref - p) dt (anti-windup; the library's integral_limit = this / k_pi)"))
         .var(real("max_feedback_accel", MAX_FEEDBACK_ACCEL, "m/s2").parameter().start(pp.max_feedback_accel).min(1e-3).max(*limits::ACCELERATION.end()).describe("Bound on the norm of the feedback part of (36) (conditional integration while active); must be > 0; set it to its maximum to disable"))
@@ -290,21 +295,16 @@ impl Unit for PositionControl {
                 "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
             )));
         }
-        let position = PositionController::new(position_params(v)?).map_err(|e| lib_error(&e))?;
-        let alloc = allocation_params(v)?;
-        let command = OuterAllocation::new(alloc).map_err(|e| lib_error(&e))?;
+        let shaping = FeedForwardShaping {
+            filter_time_constant: v.real(FEEDFORWARD_FILTER),
+            max_angular_acceleration: v.real(MAX_FEEDFORWARD_ANGULAR_ACCELERATION),
+        };
+        let outer = OuterLoop::new(position_params(v)?, allocation_params(v)?, shaping)
+            .map_err(|e| lib_error(&e))?;
         Ok(PositionControl {
-            position,
-            reference: command.clone(),
-            command,
-            feedforward: FeedForwardRates::with_shaping(FeedForwardShaping {
-                filter_time_constant: v.real(FEEDFORWARD_FILTER),
-                max_angular_acceleration: v.real(MAX_FEEDFORWARD_ANGULAR_ACCELERATION),
-            })
-            .map_err(|e| lib_error(&e))?,
+            outer,
             period,
             clock: SampleClock::new(setup.start_time, period),
-            hold_integrator: false,
             warned_out_of_reach: false,
             warned_reference: false,
             warned_failed: false,
@@ -315,108 +315,59 @@ impl Unit for PositionControl {
 }
 
 impl PositionControl {
-    fn warn_once(flag: &mut bool, log: &Log, message: String) {
-        if !*flag {
-            log.warning(&format!("{message} (reported once)"));
-            *flag = true;
-        }
-    }
-
     fn sample(&mut self, t: f64, v: &mut Values, log: &Log) {
-        let dt = self.period;
-        let velocity_ref = Vector3::from(v.array::<3>(VELOCITY_REF));
-        let acceleration_ref = Vector3::from(v.array::<3>(ACCELERATION_REF));
-        let heading = v.real(HEADING_REF);
-        let inputs = PositionInputs {
-            position_ref: Vector3::from(v.array::<3>(POSITION_REF)),
-            velocity_ref,
-            acceleration_ref,
+        let inputs = OuterLoopInputs {
+            set_point: SetPoint {
+                acceleration: Vector3::from(v.array::<3>(ACCELERATION_REF)),
+                velocity: Vector3::from(v.array::<3>(VELOCITY_REF)),
+                ..SetPoint::rest(Vector3::from(v.array::<3>(POSITION_REF)))
+            },
+            heading: v.real(HEADING_REF),
             position: Vector3::from(v.array::<3>(POSITION)),
             velocity: Vector3::from(v.array::<3>(VELOCITY)),
-            hold_integrator: self.hold_integrator,
+            wind: Vector3::from(v.array::<3>(WIND_ESTIMATE)),
         };
-        let pid = match self.position.step(dt, &inputs) {
+        let o = match self.outer.step(self.period, &inputs) {
             Ok(o) => o,
             Err(e) => {
-                Self::warn_once(
-                    &mut self.warned_failed,
-                    log,
-                    format!("position control at t = {t} s: {e}; holding the last command"),
-                );
+                let message =
+                    format!("position control at t = {t} s: {e}; holding the last command");
+                unit_params::warn_once(&mut self.warned_failed, log, &message);
                 v.set_integer(ALLOCATION_STATUS, STATUS_FAILED);
                 return;
             }
         };
-        v.set_array(ACCELERATION_CMD, pid.acceleration_cmd.as_slice());
-        let mut status = STATUS_OK;
-        let cmd = OuterInputs {
-            velocity_ref,
-            acceleration: pid.acceleration_cmd,
-            heading,
-        };
-        match self.command.step(dt, &cmd) {
-            Ok(o) => {
-                self.hold_integrator = false;
-                write_quat(v, ATTITUDE_CMD, &o.attitude);
-                v.set_real(THRUST_CMD, o.thrust);
-                v.set_real(ANGLE_OF_ATTACK_CMD, o.angle_of_attack);
-                v.set_real(AIRSPEED, o.airspeed);
-                v.set_integer(ALLOCATION_ITERATIONS, o.iterations as i32);
-            }
-            Err(e) => {
-                self.hold_integrator = true;
-                status = if matches!(e, AnnularError::OutOfReach { .. }) {
-                    STATUS_OUT_OF_REACH
-                } else {
-                    STATUS_FAILED
-                };
-                Self::warn_once(
-                    &mut self.warned_out_of_reach,
-                    log,
-                    format!(
-                        "outer allocation at t = {t} s: {e}; holding the last command and freezing the integrator"
-                    ),
-                );
-            }
+        match o.status {
+            OuterLoopStatus::Solved => {}
+            OuterLoopStatus::OutOfReach => unit_params::warn_once(
+                &mut self.warned_out_of_reach,
+                log,
+                &format!(
+                    "outer allocation at t = {t} s: the commanded force is out of reach of eq. (41); holding the last command and freezing the integrator"
+                ),
+            ),
+            OuterLoopStatus::ReferenceOutOfReach => unit_params::warn_once(
+                &mut self.warned_reference,
+                log,
+                &format!(
+                    "reference allocation (on acceleration_ref) at t = {t} s: the reference force is out of reach of eq. (41); holding the reference attitude and rates"
+                ),
+            ),
         }
-        let reference = OuterInputs {
-            velocity_ref,
-            acceleration: acceleration_ref,
-            heading,
-        };
-        match self.reference.step(dt, &reference) {
-            Ok(o) => match self.feedforward.step(dt, &o.attitude) {
-                Ok(rates) => {
-                    write_quat(v, ATTITUDE_REF, &o.attitude);
-                    v.set_array(ANGULAR_VELOCITY_REF, rates.angular_velocity.as_slice());
-                    v.set_array(
-                        ANGULAR_ACCELERATION_REF,
-                        rates.angular_acceleration.as_slice(),
-                    );
-                }
-                Err(e) => {
-                    status = status.max(STATUS_FAILED);
-                    Self::warn_once(
-                        &mut self.warned_failed,
-                        log,
-                        format!("feed-forward rates at t = {t} s: {e}; holding them"),
-                    );
-                }
-            },
-            Err(e) => {
-                if status == STATUS_OK {
-                    status = STATUS_REFERENCE_OUT_OF_REACH;
-                }
-                Self::warn_once(
-                    &mut self.warned_reference,
-                    log,
-                    format!(
-                        "reference allocation (on acceleration_ref) at t = {t} s: {e}; holding the reference attitude and rates"
-                    ),
-                );
-            }
-        }
-        v.set_integer(ALLOCATION_STATUS, status);
+        v.set_array(ACCELERATION_CMD, o.acceleration_cmd.as_slice());
+        write_quat(v, ATTITUDE_CMD, &o.attitude_cmd);
+        v.set_real(THRUST_CMD, o.thrust_cmd);
+        v.set_real(ANGLE_OF_ATTACK_CMD, o.angle_of_attack_cmd);
+        v.set_real(AIRSPEED, o.airspeed);
+        v.set_array(AIR_VELOCITY_REF, o.air_velocity_ref.as_slice());
+        v.set_integer(ALLOCATION_ITERATIONS, o.iterations as i32);
+        write_quat(v, ATTITUDE_REF, &o.attitude_ref);
+        v.set_array(ANGULAR_VELOCITY_REF, o.angular_velocity_ref.as_slice());
+        v.set_array(
+            ANGULAR_ACCELERATION_REF,
+            o.angular_acceleration_ref.as_slice(),
+        );
+        v.set_integer(ALLOCATION_STATUS, o.status as i32);
     }
 }
 
