@@ -1,5 +1,6 @@
 //! The annular-wing controller FMUs (`harmonic_jerk_trajectory`, `annular_position_control`,
-//! `annular_attitude_control`, `annular_inner_allocation`, `annular_motor_control`) against the
+//! `annular_attitude_control`, `annular_inner_allocation`, `annular_motor_control`,
+//! `annular_wind_observer`) against the
 //! plain-Rust controllers they wrap (`vtol_controllers::annular`, Gill & D'Andrea 2020 §3):
 //! equal outputs sample by sample, outputs held between samples, Model Exchange time events
 //! sampling the same sequence, FMU state restore, parameter errors, the warm-started inner
@@ -13,7 +14,7 @@ use fmi::fmi2::instance::{CoSimulation, Common, InstanceCS, ModelExchange};
 use fmi::traits::{FmiInstance, FmiStatus};
 use nalgebra::{Matrix3, UnitQuaternion, Vector3, Vector4};
 use vtol_controllers::annular::attitude::{AttitudeInputs, AttitudeParams, attitude_control};
-use vtol_controllers::annular::cascade::CascadeGains;
+use vtol_controllers::annular::cascade::{CascadeGains, MeasuredState};
 use vtol_controllers::annular::feedforward::{FeedForwardRates, FeedForwardShaping};
 use vtol_controllers::annular::inner_allocation::{
     InnerAllocation, InnerAllocationParams, InnerInputs,
@@ -26,6 +27,7 @@ use vtol_controllers::annular::position::{PositionController, PositionInputs, Po
 use vtol_controllers::annular::trajectory::{
     CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
 };
+use vtol_controllers::annular::wind_observer::{WindObserver, WindObserverParams};
 use vtol_controllers::annular::{attitude_from_thrust_axis, hover_attitude};
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient};
 
@@ -496,7 +498,18 @@ fn position_inputs(k: usize) -> ([f64; 3], [f64; 3], [f64; 3], f64, [f64; 3], [f
     (p, v, a, heading, pe, ve)
 }
 
+/// The wind estimate of sample k, world NED, m/s: a turning 2 m/s wind (0 for the first 50
+/// samples, the paper's still air).
+fn position_wind(k: usize) -> [f64; 3] {
+    if k < 50 {
+        return [0.0; 3];
+    }
+    let t = k as f64 * POSITION_DT;
+    [2.0 * (0.5 * t).cos(), 2.0 * (0.5 * t).sin(), 0.0]
+}
+
 fn set_position_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, k: usize) {
+    set(imp, inst, "wind_estimate", &position_wind(k));
     let (p, v, a, h, pe, ve) = position_inputs(k);
     set(imp, inst, "position_ref", &p);
     set(imp, inst, "velocity_ref", &v);
@@ -558,7 +571,7 @@ impl PositionLibrary {
     /// One sample; the outputs in the order of [`POSITION_OUT`] and the status.
     fn step(&mut self, k: usize) -> (Vec<f64>, i32) {
         let (p, v, a, heading, pe, ve) = position_inputs(k);
-        self.step_with(p, v, a, heading, pe, ve)
+        self.step_in_wind(p, v, a, heading, pe, ve, position_wind(k))
     }
 
     fn step_with(
@@ -570,8 +583,24 @@ impl PositionLibrary {
         pe: [f64; 3],
         ve: [f64; 3],
     ) -> (Vec<f64>, i32) {
+        self.step_in_wind(p, v, a, heading, pe, ve, [0.0; 3])
+    }
+
+    /// One sample; the allocations see the air velocity `v_ref − wind`.
+    #[allow(clippy::too_many_arguments)]
+    fn step_in_wind(
+        &mut self,
+        p: [f64; 3],
+        v: [f64; 3],
+        a: [f64; 3],
+        heading: f64,
+        pe: [f64; 3],
+        ve: [f64; 3],
+        wind: [f64; 3],
+    ) -> (Vec<f64>, i32) {
         let dt = POSITION_DT;
         let v_ref = Vector3::from(v);
+        let air = v_ref - Vector3::from(wind);
         let pid = self
             .pid
             .step(
@@ -588,11 +617,12 @@ impl PositionLibrary {
             .unwrap();
         let mut out = self.last.clone();
         out[17..20].copy_from_slice(pid.acceleration_cmd.as_slice());
+        out[12] = air.norm();
         let mut status = 0;
         match self.command.step(
             dt,
             &OuterInputs {
-                velocity_ref: v_ref,
+                velocity_ref: air,
                 acceleration: pid.acceleration_cmd,
                 heading,
             },
@@ -602,7 +632,6 @@ impl PositionLibrary {
                 out[0..4].copy_from_slice(&quat(&o.attitude));
                 out[4] = o.thrust;
                 out[11] = o.angle_of_attack;
-                out[12] = o.airspeed;
                 self.iterations = o.iterations as i32;
             }
             Err(_) => {
@@ -614,7 +643,7 @@ impl PositionLibrary {
         match self.reference.step(
             dt,
             &OuterInputs {
-                velocity_ref: v_ref,
+                velocity_ref: air,
                 acceleration: Vector3::from(a),
                 heading,
             },
@@ -1292,4 +1321,100 @@ fn bad_parameters_fail_initialization_with_an_error_naming_them() {
     assert!(Common::exit_initialization_mode(&mut inst).is_err());
     set1(&imp, &mut inst, "inertia_products[1]", 0.0);
     Common::exit_initialization_mode(&mut inst).expect("usable after fixing the inertia");
+}
+
+// ---------------------------------------------------------------------------------------------
+// annular_wind_observer
+// ---------------------------------------------------------------------------------------------
+
+const OBSERVER_DT: f64 = 0.002;
+const OBSERVER_OUT: [(&str, usize); 2] = [("wind_estimate", 3), ("residual", 3)];
+
+/// A 10 m/s cruise with a slowly turning body and rotors that do not carry the weight
+/// exactly: the model's residual is what the observer turns into wind.
+fn observer_state(k: usize) -> MeasuredState {
+    let t = k as f64 * OBSERVER_DT;
+    let alpha = (10.0 + 2.0 * (0.5 * t).sin()).to_radians();
+    let k_b = Vector3::new(alpha.cos(), 0.0, -alpha.sin());
+    MeasuredState {
+        position: Vector3::zeros(),
+        velocity: Vector3::new(10.0, 0.3 * (0.7 * t).sin(), 0.1),
+        attitude: attitude_from_thrust_axis(&k_b, 0.0),
+        angular_velocity: Vector3::new(0.0, 0.02 * (0.5 * t).cos(), 0.0),
+        rotor_speed: Vector4::repeat(600.0 + 5.0 * (0.3 * t).sin()),
+    }
+}
+
+fn set_observer_inputs<I: Common>(imp: &Fmi2Import, inst: &mut I, k: usize) {
+    let m = observer_state(k);
+    set(imp, inst, "velocity", m.velocity.as_slice());
+    set(imp, inst, "attitude", &quat(&m.attitude));
+    set(imp, inst, "angular_velocity", m.angular_velocity.as_slice());
+    set(imp, inst, "rotor_speed", m.rotor_speed.as_slice());
+}
+
+#[test]
+fn wind_observer_fmu_equals_the_library_sample_by_sample() {
+    let imp = import("annular_wind_observer");
+    let mut inst = imp.instantiate_cs("observer", false, true).unwrap();
+    set_observer_inputs(&imp, &mut inst, 0);
+    start(&mut inst);
+    let mut lib = WindObserver::new(AnnularParams::white(), WindObserverParams::default()).unwrap();
+    // The start sample (k = 0, at the start time) reads the inputs set before it.
+    let first = lib.step(OBSERVER_DT, &observer_state(0)).unwrap();
+    let mut expect = vec![[first.wind.as_slice(), first.residual.as_slice()].concat()];
+    let set_k =
+        |imp: &Fmi2Import, inst: &mut InstanceCS, k: usize| set_observer_inputs(imp, inst, k);
+    let got = run_sampled(&imp, &mut inst, OBSERVER_DT, 0, 400, &set_k, &OBSERVER_OUT);
+    for k in 1..=400 {
+        let o = lib.step(OBSERVER_DT, &observer_state(k)).unwrap();
+        expect.push([o.wind.as_slice(), o.residual.as_slice()].concat());
+    }
+    for (k, g) in got.iter().enumerate() {
+        close(
+            g,
+            &expect[k + 1],
+            1e-12,
+            &format!("observer sample {}", k + 1),
+        );
+    }
+    // It has learnt a wind from the residual (the rotors do not match the trim).
+    assert!(
+        Vector3::from_column_slice(&got[399][0..3]).norm() > 0.1,
+        "{:?}",
+        got[399]
+    );
+}
+
+#[test]
+fn wind_observer_state_restores_and_model_exchange_samples_alike() {
+    let set_k =
+        |imp: &Fmi2Import, inst: &mut InstanceCS, k: usize| set_observer_inputs(imp, inst, k);
+    state_restores("annular_wind_observer", OBSERVER_DT, &set_k, &OBSERVER_OUT);
+    model_exchange_samples_like_cs(
+        "annular_wind_observer",
+        OBSERVER_DT,
+        &set_k,
+        &|imp, me| set_observer_inputs(imp, me, 0),
+        &OBSERVER_OUT,
+    );
+}
+
+#[test]
+fn wind_observer_refuses_bad_parameters_by_name() {
+    rejects(
+        "annular_wind_observer",
+        "velocity_gain",
+        -1.0,
+        "velocity_gain",
+    );
+    rejects("annular_wind_observer", "damping", 0.0, "damping");
+    rejects("annular_wind_observer", "max_wind", -2.0, "max_wind");
+    rejects("annular_wind_observer", "mass", 0.0, "mass");
+    rejects(
+        "annular_wind_observer",
+        "sample_period",
+        0.0,
+        "sample_period",
+    );
 }

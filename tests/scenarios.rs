@@ -302,9 +302,10 @@ fn max_norm(rec: &vtol::recording::Recording, base: &str) -> f64 {
 /// Annular wing, Algorithm 1 warm-started through the FMUs (every 1 ms row recorded): at every
 /// 2 ms sample of the calm sec. 5 flights at most 3 iterations to 1e-6; in the sec. 5 wind the
 /// few samples whose torque the rotors cannot give are scaled back (`torque_scale` < 1) and
-/// take a few more; no sample of any flight saturates a rotor.
+/// take more, counted over every round of the scaling (measured: at most 5 on the circle);
+/// no sample of any flight saturates a rotor.
 #[test]
-fn annular_inner_allocation_needs_at_most_3_iterations_at_every_step() {
+fn annular_inner_allocation_needs_at_most_3_iterations_in_calm_air_and_never_saturates() {
     for (scenario, most) in [
         ("annular_straight_line_ideal.toml", 3.0),
         ("annular_straight_line_section5.toml", 8.0),

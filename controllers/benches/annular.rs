@@ -9,7 +9,7 @@
 //! (42), attitude) per sample of a level-flight sequence accelerating through 8–10 m/s at
 //! 500 Hz. Target ≤ 2 µs median.
 //! `annular/wind_observer`: one sample of the wind observer (the load model at the estimate,
-//! and every fifth sample its sensitivity by central differences) along a 10 m/s cruise.
+//! and every tenth sample its sensitivity by central differences) along a 10 m/s cruise.
 
 use std::hint::black_box;
 

@@ -1,7 +1,8 @@
 //! The annular wing's §5 line and circle in wind from 8 directions
 //! (`vtol_controllers::annular::wind_sweep`): every case flown with the library cascade, with
 //! its wind observer and with the paper's still-air allocations (§3.3), and the worst case per
-//! direction written as the "Annular wing in any wind" section of `examples/results.md`.
+//! direction written as `wind_sweep.md`, the "Annular wing in any wind" section that
+//! `examples/results.md` ends with.
 //!
 //! ```text
 //! cargo run --release -p vtol-controllers --example annular_wind_sweep [OUT_DIR]
@@ -14,9 +15,9 @@ use std::error::Error;
 use std::fmt::Write as _;
 use std::path::PathBuf;
 
-use vtol_controllers::annular::cascade::{AllocationMode, Cascade, CascadeGains, simulate};
-use vtol_controllers::annular::wind_sweep::{self, CaseResult, Manoeuvre, WindCase};
-use vtol_controllers::annular::{AnnularError, cascade::FlightStats};
+use vtol_controllers::annular::AnnularError;
+use vtol_controllers::annular::cascade::{AllocationMode, CascadeGains, FlightStats};
+use vtol_controllers::annular::wind_sweep::{self, CaseResult, WindCase};
 use vtol_models::annular::params::AnnularParams;
 
 fn main() -> Result<(), Box<dyn Error>> {
@@ -33,50 +34,34 @@ fn main() -> Result<(), Box<dyn Error>> {
     Ok(())
 }
 
-/// Every case with the default cascade, judged against its manoeuvre's calm flight.
+/// Every case with the default cascade, one line each to stderr.
 fn sweep() -> Result<Vec<CaseResult>, AnnularError> {
-    let mut results = Vec::new();
-    for m in Manoeuvre::ALL {
-        let calm = wind_sweep::fly(&WindCase::calm(m, true), AllocationMode::Algorithm1)?;
-        for case in wind_sweep::sweep().iter().filter(|c| c.manoeuvre == m) {
-            let r = wind_sweep::evaluate(case, &calm, AllocationMode::Algorithm1)?;
-            eprintln!(
-                "{:<28} rms {:.3} m  max {:.3} m  ω rms {:.3} (calm {:.3}) rad/s{}",
-                case.label(),
-                r.stats.position_rms,
-                r.stats.position_max,
-                r.body_rate_rms,
-                r.calm_body_rate_rms,
-                if r.meets_targets() { "" } else { "  MISSED" }
-            );
-            results.push(r);
-        }
-    }
-    Ok(results)
+    wind_sweep::run(AllocationMode::Algorithm1, |r| {
+        eprintln!(
+            "{:<28} rms {:.3} m  max {:.3} m  ω rms {:.3} (calm {:.3}) rad/s{}",
+            r.case.label(),
+            r.stats.position_rms,
+            r.stats.position_max,
+            r.body_rate_rms,
+            r.calm_body_rate_rms,
+            if r.meets_targets() { "" } else { "  MISSED" }
+        )
+    })
 }
 
 /// The position figures of every case with the paper's still-air allocations.
 fn still_air_stats() -> Result<Vec<(WindCase, FlightStats)>, AnnularError> {
-    let vehicle = AnnularParams::white();
     let gains = CascadeGains {
         wind_observer: None,
-        ..CascadeGains::for_vehicle(&vehicle)?
+        ..CascadeGains::for_vehicle(&AnnularParams::white())?
     };
-    let mut out = Vec::new();
-    for case in wind_sweep::sweep() {
-        let mut cascade = Cascade::new(vehicle.clone(), gains, AllocationMode::Algorithm1)?;
-        let (path, duration) = case.manoeuvre.path()?;
-        let samples = simulate(
-            &vehicle,
-            &mut cascade,
-            |t| path.evaluate(t),
-            &case.disturbances(),
-            duration,
-            wind_sweep::PLANT_STEP,
-        )?;
-        out.push((case, FlightStats::of(&samples)));
-    }
-    Ok(out)
+    wind_sweep::sweep()
+        .into_iter()
+        .map(|case| {
+            let samples = wind_sweep::fly_with(&case, &gains, AllocationMode::Algorithm1)?;
+            Ok((case, FlightStats::of(&samples)))
+        })
+        .collect()
 }
 
 fn section(
@@ -110,7 +95,7 @@ fn section(
     )?;
     let still_met = still_air
         .iter()
-        .filter(|(_, s)| s.position_rms <= 0.3 && s.position_max <= 1.0)
+        .filter(|(_, s)| wind_sweep::meets_position_targets(s))
         .count();
     let (case, stats) = still_air
         .iter()

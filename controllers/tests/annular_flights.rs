@@ -266,7 +266,8 @@ fn annular_warm_started_algorithm1_iterations_per_step() {
     // the calm flights needs at most 3 applications of f (measured: at most 2). In the gusts
     // a few steps ask for more torque than the rotors give at that thrust; Algorithm 1 scales
     // it back along its direction (InnerAllocation::step), so no radicand is clamped, and
-    // those steps take up to 5 iterations (measured: 4 of 26 800 wind steps above 3).
+    // those steps take up to 5 applications of f over every round of the scaling (measured:
+    // 9 of 26 800 wind steps above 3).
     assert!(
         worst_calm <= 3,
         "{worst_calm} iterations in a calm-air step"

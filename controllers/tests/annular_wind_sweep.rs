@@ -7,24 +7,13 @@
 //! the gust on within 2× of the calm flight's. The figures go to stderr
 //! (`cargo test --release -p vtol-controllers --test annular_wind_sweep -- --nocapture`).
 
-use vtol_controllers::annular::cascade::{AllocationMode, Cascade, CascadeGains};
-use vtol_controllers::annular::wind_sweep::{self, CaseResult, Manoeuvre, WindCase};
+use vtol_controllers::annular::cascade::{AllocationMode, CascadeGains, FlightStats};
+use vtol_controllers::annular::wind_sweep::{self, Manoeuvre, WindCase};
 use vtol_models::annular::params::AnnularParams;
-
-fn sweep() -> Vec<CaseResult> {
-    let mut results = Vec::new();
-    for m in Manoeuvre::ALL {
-        let calm = wind_sweep::fly(&WindCase::calm(m, true), AllocationMode::Algorithm1).unwrap();
-        for case in wind_sweep::sweep().iter().filter(|c| c.manoeuvre == m) {
-            results.push(wind_sweep::evaluate(case, &calm, AllocationMode::Algorithm1).unwrap());
-        }
-    }
-    results
-}
 
 #[test]
 fn every_case_of_the_wind_sweep_meets_the_targets() {
-    let results = sweep();
+    let results = wind_sweep::run(AllocationMode::Algorithm1, |_| {}).unwrap();
     assert_eq!(results.len(), 82);
     for r in &results {
         eprintln!(
@@ -52,28 +41,17 @@ fn every_case_of_the_wind_sweep_meets_the_targets() {
 /// circle, where the feedback of (36) meets its 1 g bound or the wing past its lift peak.
 #[test]
 fn without_the_wind_estimate_crosswind_breaks_the_targets() {
-    let vehicle = AnnularParams::white();
+    let gains = CascadeGains {
+        wind_observer: None,
+        ..CascadeGains::for_vehicle(&AnnularParams::white()).unwrap()
+    };
     for case in [
         WindCase::steady(Manoeuvre::Line, 3.0, 2),
         WindCase::steady(Manoeuvre::Circle, 3.0, 0),
         WindCase::section5_gust(Manoeuvre::Line, 2, 6.0),
     ] {
-        let gains = CascadeGains {
-            wind_observer: None,
-            ..CascadeGains::for_vehicle(&vehicle).unwrap()
-        };
-        let mut cascade = Cascade::new(vehicle.clone(), gains, AllocationMode::Algorithm1).unwrap();
-        let (path, duration) = case.manoeuvre.path().unwrap();
-        let samples = vtol_controllers::annular::cascade::simulate(
-            &vehicle,
-            &mut cascade,
-            |t| path.evaluate(t),
-            &case.disturbances(),
-            duration,
-            wind_sweep::PLANT_STEP,
-        )
-        .unwrap();
-        let stats = vtol_controllers::annular::cascade::FlightStats::of(&samples);
+        let samples = wind_sweep::fly_with(&case, &gains, AllocationMode::Algorithm1).unwrap();
+        let stats = FlightStats::of(&samples);
         eprintln!(
             "{} without the estimate: rms {:.3} m, max {:.3} m",
             case.label(),

@@ -116,7 +116,7 @@ impl CascadeGains {
     /// the rotors and get worse.
     pub fn for_vehicle(vehicle: &AnnularParams) -> Result<Self, AnnularError> {
         Ok(Self {
-            position: PositionParams::design(4.0)?,
+            position: PositionParams::default(),
             outer: OuterAllocationParams::from_vehicle(vehicle),
             attitude: AttitudeParams::for_vehicle(vehicle)?,
             inner: InnerAllocationParams::default(),
@@ -142,6 +142,19 @@ pub struct MeasuredState {
     pub angular_velocity: Vector3<f64>,
     /// `Ω̂_i` magnitudes, rad/s.
     pub rotor_speed: Vector4<f64>,
+}
+
+impl From<&MeasuredState> for AnnularState {
+    /// The plant state the measurements describe (what a model-based block evaluates).
+    fn from(m: &MeasuredState) -> Self {
+        Self {
+            position: m.position,
+            velocity: m.velocity,
+            attitude: m.attitude,
+            angular_velocity: m.angular_velocity,
+            rotor_speed: m.rotor_speed,
+        }
+    }
 }
 
 impl MeasuredState {
@@ -189,7 +202,7 @@ pub struct CascadeOutput {
     pub torque_cmd: Vector3<f64>,
     /// `Ω^cmd`, rad/s (Algorithm 1 or Ω_H by the mode).
     pub rotor_speed_cmd: Vector4<f64>,
-    /// Ω_H (61) of the same command, rad/s.
+    /// Ω_H (61) of the command as allocated (the torque scaled back if it was), rad/s.
     pub hover_speeds: Vector4<f64>,
     /// Applications of f in Algorithm 1 this step (0 in [`AllocationMode::Hover`]).
     pub inner_iterations: usize,

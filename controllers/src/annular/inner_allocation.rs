@@ -138,6 +138,12 @@ pub struct InnerProblem {
     pub wing_moment: Vector3<f64>,
 }
 
+/// `√max(x, 0)` per entry: the speeds of squared speeds, a negative square (a rotor asked
+/// for negative thrust) clamped at 0.
+fn speeds_of_squares(squares: &Vector4<f64>) -> Vector4<f64> {
+    squares.map(|x| x.max(0.0).sqrt())
+}
+
 /// Result of Algorithm 1.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct InnerOutput {
@@ -264,7 +270,7 @@ impl InnerAllocationModel {
         check_vec3("torque", torque)?;
         check_scalar("thrust", thrust)?;
         let sq = self.c_inv * Vector4::new(torque.x, torque.y, torque.z, thrust);
-        Ok(sq.map(|x| x.max(0.0).sqrt()))
+        Ok(speeds_of_squares(&sq))
     }
 
     /// Prepares (52)/(63) for one command.
@@ -319,7 +325,7 @@ impl InnerAllocationModel {
     ) -> (Vector4<f64>, bool) {
         let r = problem.b - problem.a * rotor_speeds;
         let saturated = r.iter().any(|&x| x < 0.0);
-        (r.map(|x| x.max(0.0).sqrt()), saturated)
+        (speeds_of_squares(&r), saturated)
     }
 
     /// Relative residual of (52) (premultiplied by `C⁻¹`) at `rotor_speeds`, from the radicand
@@ -337,7 +343,19 @@ impl InnerAllocationModel {
     /// radicand of the next application of f, so it costs nothing extra); `iterations` counts
     /// the applications of f (0 if `initial` already solves it).
     pub fn solve(&self, problem: &InnerProblem, initial: &Vector4<f64>) -> InnerOutput {
-        let hover_speeds = problem.hover_squared.map(|x| x.max(0.0).sqrt());
+        self.iterate(problem, initial, false)
+    }
+
+    /// [`solve`](Self::solve), stopping at the first clamped radicand if `stop_when_saturated`
+    /// (the command is then out of the rotors' reach and iterating on cannot meet the
+    /// tolerance; [`InnerAllocation::step`] scales the torque back instead).
+    fn iterate(
+        &self,
+        problem: &InnerProblem,
+        initial: &Vector4<f64>,
+        stop_when_saturated: bool,
+    ) -> InnerOutput {
+        let hover_speeds = speeds_of_squares(&problem.hover_squared);
         let mut omega = Vector4::from_fn(|i, _| {
             let w = initial[i];
             if w.is_finite() {
@@ -352,10 +370,13 @@ impl InnerAllocationModel {
         let mut iterations = 0;
         while residual > self.params.tolerance && iterations < self.params.max_iterations {
             saturated = radicand.iter().any(|&x| x < 0.0);
-            omega = radicand.map(|x| x.max(0.0).sqrt());
+            omega = speeds_of_squares(&radicand);
             iterations += 1;
             radicand = problem.b - problem.a * omega;
             residual = Self::residual(problem, &omega, &radicand);
+            if saturated && stop_when_saturated {
+                break;
+            }
         }
         InnerOutput {
             rotor_speeds: omega,
@@ -373,7 +394,7 @@ impl InnerAllocationModel {
     /// no iteration, the residual of (52) it leaves (how far off it is in oblique flow), and
     /// `saturated` where an entry of Ω_H² is negative (clamped at 0).
     pub fn hover_solution(&self, problem: &InnerProblem) -> InnerOutput {
-        let w = problem.hover_squared.map(|x| x.max(0.0).sqrt());
+        let w = speeds_of_squares(&problem.hover_squared);
         let radicand = problem.b - problem.a * w;
         let residual = Self::residual(problem, &w, &radicand);
         InnerOutput {
@@ -408,7 +429,7 @@ impl InnerAllocationModel {
     /// `b₀ + s C⁻¹[τ; 0] − AΩ` (`b₀` the torque-free part), keeps the margin
     /// [`TORQUE_MARGIN`]` · b₀`: the commanded torque shrunk along its own direction until no
     /// rotor is asked for negative thrust, the thrust kept (thrust priority, as quadrotor
-    /// mixers desaturate). 0 if the thrust alone is infeasible.
+    /// mixers desaturate). 0 where a rotor the torque unloads has no thrust left without it.
     pub fn feasible_torque_scale(
         &self,
         problem: &InnerProblem,
@@ -435,7 +456,7 @@ impl InnerAllocationModel {
         initial: Option<&Vector4<f64>>,
     ) -> Result<InnerOutput, AnnularError> {
         let problem = self.problem(inputs)?;
-        let hover = problem.hover_squared.map(|x| x.max(0.0).sqrt());
+        let hover = speeds_of_squares(&problem.hover_squared);
         if let Some(w) = initial
             && !w.iter().all(|x| x.is_finite())
         {
@@ -553,31 +574,41 @@ impl InnerAllocation {
         }
         let predict = |problem: &InnerProblem| match self.previous {
             Some(p) => self.model.newton_predictor(problem, &p),
-            None => (problem.hover_squared.map(|x| x.max(0.0).sqrt()), 0),
+            None => (speeds_of_squares(&problem.hover_squared), 0),
         };
         let (mut start, mut predictor_steps) = predict(&problem);
         // The scale is found at the predicted speeds, which move with it: where the solution
-        // still saturates, it is found again at that solution (a few rounds at most).
+        // still saturates, it is found again at that solution (a few rounds at most; the
+        // last saturated solution is returned, flagged, if six do not do).
         let mut scale = 1.0;
-        let mut out = self.model.solve(&problem, &start);
-        for _ in 0..4 {
+        let mut iterations = 0;
+        let mut out = None;
+        for _ in 0..6 {
             let torque = inputs.torque * scale;
-            let s = self.model.feasible_torque_scale(&problem, &torque, &start);
+            let mut s = self.model.feasible_torque_scale(&problem, &torque, &start);
+            if s >= 1.0 && out.is_some() {
+                // Saturated though the linear test at that solution passes: shrink anyway.
+                s = 0.8;
+            }
             if s < 1.0 {
                 problem = self.model.scale_torque(&problem, &torque, s);
                 scale *= s;
                 (start, predictor_steps) = predict(&problem);
-                out = self.model.solve(&problem, &start);
             }
-            if !out.saturated {
+            let solved = self.model.iterate(&problem, &start, true);
+            iterations += solved.iterations;
+            start = solved.rotor_speeds;
+            let saturated = solved.saturated;
+            out = Some(solved);
+            if !saturated {
                 break;
             }
-            start = out.rotor_speeds;
         }
         let out = InnerOutput {
             predictor_steps,
             torque_scale: scale,
-            ..out
+            iterations,
+            ..out.expect("at least one solve")
         };
         self.previous = Some(out.rotor_speeds);
         Ok(out)

@@ -1,17 +1,21 @@
-//! Cascaded control of the annular-wing quadrotor of Gill & D'Andrea (2020), §3 and
-//! Appendices B–C (`shared/papers/annular-wing-vtol-gill2020.txt`).
+//! Cascaded control of the annular-wing quadrotor of Gill & D'Andrea (2020), *An Annular Wing
+//! VTOL UAV: Flight Dynamics and Control*, §3 and Appendices B–C.
 //!
 //! The cascade of the paper's Fig. 10, one module per block:
 //!
 //! | block | module | equations |
 //! |---|---|---|
 //! | set-point trajectory | [`trajectory`] | (70), harmonic jerk, bounded crackle |
+//! | wind estimate for the allocations | [`wind_observer`] | §6 (future work), on (6), (11)–(33) |
 //! | position PID | [`position`] | (36) |
 //! | outer allocation | [`outer_allocation`] | (37)–(43), Fig. 11–12 |
 //! | feed-forward rates | [`feedforward`] | §3.4, backward differencing on SO(3) |
+//! | the three above as one block | [`outer_loop`] | (36)–(43), §3.4 |
 //! | attitude | [`attitude`] | (44)–(48), (A8)–(A19) |
 //! | inner allocation | [`inner_allocation`] | (49)–(68), Algorithm 1 |
 //! | motor | [`motor`] | (69) |
+//! | the whole cascade, and the closed-loop simulation | [`cascade`] | Fig. 10 |
+//! | the §5 manoeuvres in wind from every direction | [`wind_sweep`] | §5 |
 //!
 //! # Frames (ARCHITECTURE.md §3)
 //! * **World**: NED, `g = [0, 0, 9.81]` m/s² pointing down. The paper's inertial frame `I` is

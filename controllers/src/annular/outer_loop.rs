@@ -152,7 +152,8 @@ impl OuterLoop {
         self.position.integral()
     }
 
-    /// One sample `dt` after the previous one.
+    /// One sample `dt` after the previous one. On an error the PID's integral and the
+    /// integrator hold are as before the sample (the warm starts move only on success).
     pub fn step(
         &mut self,
         dt: f64,
@@ -160,6 +161,20 @@ impl OuterLoop {
     ) -> Result<OuterLoopOutput, AnnularError> {
         check_scalar("heading", inputs.heading)?;
         check_vec3("wind", &inputs.wind)?;
+        let (integral, hold) = (self.position.integral(), self.hold_integrator);
+        let out = self.sample(dt, inputs);
+        if out.is_err() {
+            self.position.set_integral(integral);
+            self.hold_integrator = hold;
+        }
+        out
+    }
+
+    fn sample(
+        &mut self,
+        dt: f64,
+        inputs: &OuterLoopInputs,
+    ) -> Result<OuterLoopOutput, AnnularError> {
         let sp = &inputs.set_point;
         // (36).
         let pid = self.position.step(
@@ -174,8 +189,13 @@ impl OuterLoop {
             },
         )?;
         let air_velocity_ref = sp.velocity - inputs.wind;
+        if self.command.previous().is_none() {
+            // Nothing solved yet: the hover held is that of the twist asked for.
+            self.held.attitude_cmd = hover_attitude(inputs.heading);
+        }
         let mut out = OuterLoopOutput {
             acceleration_cmd: pid.acceleration_cmd,
+            airspeed: air_velocity_ref.norm(),
             air_velocity_ref,
             iterations: 0,
             status: OuterLoopStatus::Solved,
@@ -193,7 +213,6 @@ impl OuterLoop {
                 out.attitude_cmd = o.attitude;
                 out.thrust_cmd = o.thrust;
                 out.angle_of_attack_cmd = o.angle_of_attack;
-                out.airspeed = o.airspeed;
                 out.iterations = o.iterations;
             }
             Err(AnnularError::OutOfReach { .. }) => {

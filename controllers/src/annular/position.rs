@@ -80,10 +80,11 @@ impl PositionParams {
 }
 
 impl Default for PositionParams {
-    /// [`PositionParams::design`] at 2 rad/s (`k_pp = 12`, `k_pi = 8`, `k_pd = 6`); the
-    /// paper does not report its gains.
+    /// [`PositionParams::design`] at 4 rad/s (`k_pp = 48`, `k_pi = 64`, `k_pd = 12`), the
+    /// cascade's (`CascadeGains::for_vehicle`, where the tuning is given); the paper does not
+    /// report its gains.
     fn default() -> Self {
-        Self::design(2.0).expect("valid default design")
+        Self::design(4.0).expect("valid default design")
     }
 }
 
@@ -146,6 +147,19 @@ impl PositionController {
     }
 
     /// One sample of (36), `dt` after the previous one.
+    /// Puts the integral back to `integral` (clamped to the bound): a caller whose later
+    /// stage failed undoes this sample.
+    pub fn set_integral(&mut self, integral: Vector3<f64>) {
+        let lim = self.params.integral_limit;
+        self.integral = integral.map(|x| {
+            if x.is_finite() {
+                x.clamp(-lim, lim)
+            } else {
+                0.0
+            }
+        });
+    }
+
     pub fn step(
         &mut self,
         dt: f64,

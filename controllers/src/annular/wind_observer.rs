@@ -90,8 +90,8 @@ impl Default for WindObserverParams {
     /// `l` = 25 1/s, `k_w` = 5 1/s (a 2 s gust is followed with a lag of 0.2 s; the two
     /// bandwidths five apart so the residual filter does not destabilize the adaptation),
     /// `λ` = 0.3 1/s (the sensitivity `‖∂a/∂w‖` is ≈ 1 1/s at 10 m/s, ≈ 0.1 1/s near hover),
-    /// `‖ŵ‖` ≤ 15 m/s; `J` every 5 samples (10 ms at the cascade's 500 Hz: the observer then
-    /// costs 1.8 load evaluations a sample instead of 5, and the sweep's figures move by
+    /// `‖ŵ‖` ≤ 15 m/s; `J` every 10 samples (20 ms at the cascade's 500 Hz: the observer then
+    /// costs 1.4 load evaluations a sample instead of 5, and the sweep's figures move by
     /// < 1 mm). The estimate must move smoothly at the cascade's rate: held over 10 ms, its
     /// steps become steps of the allocations' command, and Algorithm 1's warm start needs up
     /// to 50 iterations after them.
@@ -101,7 +101,7 @@ impl Default for WindObserverParams {
             adaptation_rate: 5.0,
             damping: 0.3,
             max_wind: 15.0,
-            sensitivity_every: 5,
+            sensitivity_every: 10,
         }
     }
 }
@@ -185,13 +185,7 @@ impl WindObserver {
     ) -> Result<WindObserverOutput, AnnularError> {
         check_dt(dt)?;
         measured.check()?;
-        let state = AnnularState {
-            position: measured.position,
-            velocity: measured.velocity,
-            attitude: measured.attitude,
-            angular_velocity: measured.angular_velocity,
-            rotor_speed: measured.rotor_speed,
-        };
+        let state = AnnularState::from(measured);
         let p = self.params;
         let v_hat = *self.velocity.get_or_insert(measured.velocity);
         let residual = p.velocity_gain * (measured.velocity - v_hat);

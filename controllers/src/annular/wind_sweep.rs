@@ -21,7 +21,9 @@ use serde::{Deserialize, Serialize};
 use vtol_models::annular::params::AnnularParams;
 
 use super::AnnularError;
-use super::cascade::{AllocationMode, Cascade, Disturbances, FlightStats, Gust, Sample, simulate};
+use super::cascade::{
+    AllocationMode, Cascade, CascadeGains, Disturbances, FlightStats, Gust, Sample, simulate,
+};
 use super::trajectory::{
     CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
 };
@@ -206,8 +208,22 @@ pub fn sweep() -> Vec<WindCase> {
 
 /// Flies `case` with the default cascade on the white vehicle; every controller sample.
 pub fn fly(case: &WindCase, mode: AllocationMode) -> Result<Vec<Sample>, AnnularError> {
+    fly_with(
+        case,
+        &CascadeGains::for_vehicle(&AnnularParams::white())?,
+        mode,
+    )
+}
+
+/// Flies `case` with the cascade of `gains` on the white vehicle (for instance with
+/// `wind_observer: None`, the paper's still-air allocations).
+pub fn fly_with(
+    case: &WindCase,
+    gains: &CascadeGains,
+    mode: AllocationMode,
+) -> Result<Vec<Sample>, AnnularError> {
     let vehicle = AnnularParams::white();
-    let mut cascade = Cascade::for_vehicle(vehicle.clone(), mode)?;
+    let mut cascade = Cascade::new(vehicle.clone(), *gains, mode)?;
     let (path, duration) = case.manoeuvre.path()?;
     simulate(
         &vehicle,
@@ -250,10 +266,31 @@ pub struct CaseResult {
 impl CaseResult {
     /// The targets: ≤ 0.3 m RMS, ≤ 1 m max, body-rate RMS within 2× of calm.
     pub fn meets_targets(&self) -> bool {
-        self.stats.position_rms <= 0.3
-            && self.stats.position_max <= 1.0
-            && self.body_rate_rms <= 2.0 * self.calm_body_rate_rms
+        meets_position_targets(&self.stats) && self.body_rate_rms <= 2.0 * self.calm_body_rate_rms
     }
+}
+
+/// The position targets of every case: ≤ 0.3 m RMS and ≤ 1 m max.
+pub fn meets_position_targets(stats: &FlightStats) -> bool {
+    stats.position_rms <= 0.3 && stats.position_max <= 1.0
+}
+
+/// Every case of [`sweep`], each judged against its manoeuvre's calm flight with noise;
+/// `report` sees each result as it comes.
+pub fn run(
+    mode: AllocationMode,
+    mut report: impl FnMut(&CaseResult),
+) -> Result<Vec<CaseResult>, AnnularError> {
+    let mut results = Vec::new();
+    for m in Manoeuvre::ALL {
+        let calm = fly(&WindCase::calm(m, true), mode)?;
+        for case in sweep().iter().filter(|c| c.manoeuvre == m) {
+            let r = evaluate(case, &calm, mode)?;
+            report(&r);
+            results.push(r);
+        }
+    }
+    Ok(results)
 }
 
 /// When the body rates are compared: from the gust's onset, or the whole flight.

@@ -4,9 +4,11 @@
 //! notes), clamped to `[0, supply_voltage]` with conditional integration.
 //!
 //! The feed-forward drag torque needs the air velocity through the rotors,
-//! `v_A = −R^T v` ([`vtol_controllers::annular::motor::MotorInputs::air_velocity`], no wind):
-//! connect `velocity`/`attitude` to the reference velocity and commanded attitude (as the
-//! paper) or to the estimated state. A zero `attitude` is read as the identity with a warning.
+//! `v_A = −R^T v` ([`vtol_controllers::annular::motor::MotorInputs::air_velocity`]): connect
+//! `velocity` to `annular_position_control.air_velocity_ref` (`v_ref − ŵ`, as the library
+//! cascade does; the reference velocity itself for the paper's still air) and `attitude` to
+//! the commanded attitude, or both to the estimated state. A zero `attitude` is read as the
+//! identity with a warning.
 //!
 //! Sampled at `sample_period` (1 kHz); voltages held between samples. Gains: the export
 //! layer's unit table has no V/rad, so the PI is given by `kp` (V·s/rad, declared as the
@@ -144,7 +146,7 @@ impl Unit for MotorControl {
         )
         .var(real("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd (from annular_inner_allocation) (default: hover)"))
         .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Measured rotor speed magnitudes (default: hover)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Velocity for the feed-forward inflow, world NED: the reference velocity (paper) or the estimate; v_A = -R^T velocity"))
+        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Velocity relative to the air for the feed-forward inflow, world NED: annular_position_control.air_velocity_ref (v_ref - wind estimate), the reference velocity (paper) or the estimate; v_A = -R^T velocity"))
         .var(real("attitude", ATTITUDE, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude for the feed-forward inflow, quaternion (w, x, y, z), body to world NED: the commanded attitude (paper) or the estimate; zero is read as the identity with a warning"))
         .var(real("motor_voltage", MOTOR_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Motor voltage command u_i of eq. (69), in [0, supply_voltage]"))
         .var(real("feedforward_voltage", FEEDFORWARD_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Feed-forward part of the voltage, K_m Omega^cmd + (R_m/K_m) Q (back-EMF term if back_emf_feedforward)"))

@@ -45,7 +45,7 @@
 //! | 25–27 | `angular_velocity_ref[3]` rad/s, body of B_ref | discrete output |
 //! | 28–30 | `angular_acceleration_ref[3]` rad/s², body of B_ref | discrete output |
 //! | 31 | `angle_of_attack_cmd` rad | discrete output |
-//! | 32 | `airspeed` m/s (‖v_ref‖) | discrete output |
+//! | 32 | `airspeed` m/s (‖v_ref − ŵ‖) | discrete output |
 //! | 33–36 | `attitude_ref[4]` (w, x, y, z), reference attitude B_ref | discrete output |
 //! | 37–39 | `acceleration_cmd[3]` m/s², NED, eq. (36) | discrete output |
 //! | 40 | `allocation_iterations` (Integer) | discrete output |
@@ -252,7 +252,7 @@ impl Unit for PositionControl {
             "Annular-wing position control (Gill & D'Andrea 2020): PID eq. (36), outer allocation eq. (37)-(43) by Newton, feed-forward body rates sec. 3.4; sampled, NED world, body k_B = thrust axis",
         )
         .var(real("position_ref", POSITION_REF, "m").input().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).describe("Reference position p_ref, world NED"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity v_ref, world NED; also sets the air frame (38) and the wing force (no wind)"))
+        .var(real("velocity_ref", VELOCITY_REF, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Reference velocity v_ref, world NED; with wind_estimate also sets the air frame (38) and the wing force"))
         .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").input().vector(3).range(&limits::ACCELERATION).components(NED).describe("Reference acceleration a_ref, world NED (feed-forward of (36) and the reference attitude of sec. 3.4)"))
         .var(real("heading_ref", HEADING_REF, "rad").input().start(0.0).range(&limits::HEADING).describe("Desired twist psi_ref: heading of i_B once untilted, from north toward east"))
         .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -10.0]).range(&limits::POSITION).components(NED).describe("Estimated position, world NED"))

@@ -29,6 +29,8 @@
 //! | 54 | `adaptation_rate` 1/s | parameter |
 //! | 55 | `damping` 1/s | parameter |
 //! | 56 | `max_wind` m/s | parameter |
+//! | 57 | `mass` kg | parameter |
+//! | 58–60 | `gravity[3]` m/s², NED | parameter |
 
 use fmu_export::{
     Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
@@ -59,6 +61,8 @@ pub const VELOCITY_GAIN: Vr = 53;
 pub const ADAPTATION_RATE: Vr = 54;
 pub const DAMPING: Vr = 55;
 pub const MAX_WIND: Vr = 56;
+pub const MASS: Vr = 57;
+pub const GRAVITY: Vr = 58;
 
 /// Default sample period, s (500 Hz).
 pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
@@ -67,6 +71,17 @@ const XYZ: &[&str] = &["x", "y", "z"];
 const NED: &[&str] = &["north", "east", "down"];
 const WXYZ: &[&str] = &["w", "x", "y", "z"];
 const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+
+/// The observer's vehicle model from the FMU parameters (the same mass and gravity as
+/// `annular_position_control`'s, so the two units model one vehicle).
+pub fn vehicle_params(v: &Values) -> Result<AnnularParams, Error> {
+    let mut p = unit_params::annular::vehicle(v.integer(VEHICLE))?;
+    p.air_density = v.real(AIR_DENSITY);
+    p.mass = v.real(MASS);
+    p.gravity = Vector3::from(v.array::<3>(GRAVITY));
+    p.validate().map_err(unit_params::annular::param_error)?;
+    Ok(p)
+}
 
 /// The observer's gains from the FMU parameters.
 pub fn observer_params(v: &Values) -> Result<WindObserverParams, Error> {
@@ -125,6 +140,8 @@ impl Unit for WindObserverUnit {
         .var(real("adaptation_rate", ADAPTATION_RATE, "1/s").parameter().start(d.adaptation_rate).range(&WindObserverParams::GAIN).describe("Adaptation rate k_w: the bandwidth at which the estimate follows the wind; 0 freezes it"))
         .var(real("damping", DAMPING, "1/s").parameter().start(d.damping).range(&WindObserverParams::DAMPING).describe("Levenberg-Marquardt damping lambda: below this sensitivity |da/dw| (hover) the estimate is held rather than adapted; must be > 0"))
         .var(real("max_wind", MAX_WIND, "m/s").parameter().start(d.max_wind).range(&WindObserverParams::MAX_WIND).describe("Bound on the norm of the estimate"))
+        .var(real("mass", MASS, "kg").parameter().start(p.mass).range(&limits::MASS).describe("Vehicle mass m of the model, eq. (6) (white: 0.71 kg); must be > 0"))
+        .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).range(&limits::GRAVITY).components(NED).describe("Gravity g, world NED"))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -136,7 +153,7 @@ impl Unit for WindObserverUnit {
             )));
         }
         let params = observer_params(v)?;
-        let vehicle = unit_params::annular::vehicle_in_air(v, VEHICLE, AIR_DENSITY)?;
+        let vehicle = vehicle_params(v)?;
         let observer = WindObserver::new(vehicle, params).map_err(|e| lib_error(&e))?;
         Ok(WindObserverUnit {
             observer,
