@@ -11,13 +11,10 @@
 
 mod common;
 
-use std::path::PathBuf;
-
 use rustfft::FftPlanner;
 use rustfft::num_complex::Complex;
 use vtol::recording::Recording;
-use vtol::runner::{RunReport, RunRequest, run};
-use vtol::value::Value;
+use vtol::runner::RunReport;
 
 const SCENARIOS: [&str; 3] = [
     "annular_straight_line_crosswind_gust.toml",
@@ -38,32 +35,7 @@ const CALM: [&str; 7] = [
 
 fn fly(scenario: &str, set: &[&str]) -> RunReport {
     common::fmu_path("annular_wind_observer");
-    let out = tempfile::tempdir().unwrap();
-    let report = run(&RunRequest {
-        target: PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("examples/scenarios")
-            .join(scenario),
-        out_dir: Some(out.path().to_path_buf()),
-        stop_time: None,
-        step: None,
-        algorithm: None,
-        record_every: Some(2),
-        set: set
-            .iter()
-            .map(|s| {
-                let (name, value) = s.split_once('=').unwrap();
-                (name.to_string(), Value::parse_loose(value))
-            })
-            .collect(),
-        no_plot: true,
-    })
-    .expect("run");
-    assert!(
-        report.summary.completed,
-        "{scenario}: {:?}",
-        report.summary.error
-    );
-    report
+    common::fly_scenario(scenario, Some(2), set)
 }
 
 /// Power of the body rate above `cutoff` Hz: `Σ_{f > cutoff} Σ_axes |X(f)|² / N²` of the

@@ -3,9 +3,6 @@
 
 mod common;
 
-use std::path::PathBuf;
-use vtol::runner::{RunRequest, run};
-
 fn fly(scenario: &str) -> vtol::summary::Summary {
     fly_report(scenario).summary
 }
@@ -18,27 +15,7 @@ fn fly_report(scenario: &str) -> vtol::runner::RunReport {
 
 /// [`fly_report`] with the scenario's `record_every` overridden (`Some(1)`: every step).
 fn fly_recorded(scenario: &str, record_every: Option<usize>) -> vtol::runner::RunReport {
-    common::fmu_path("flatness");
-    let out = tempfile::tempdir().unwrap();
-    let report = run(&RunRequest {
-        target: PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-            .join("examples/scenarios")
-            .join(scenario),
-        out_dir: Some(out.path().to_path_buf()),
-        stop_time: None,
-        step: None,
-        algorithm: None,
-        record_every,
-        set: vec![],
-        no_plot: true,
-    })
-    .expect("run");
-    assert!(
-        report.summary.completed,
-        "{scenario}: {:?}",
-        report.summary.error
-    );
-    report
+    common::fly_scenario(scenario, record_every, &[])
 }
 
 #[test]
@@ -382,7 +359,7 @@ fn annular_hover_allocation_falls_short_of_10_m_s() {
 
 #[test]
 fn report_flies_every_scenario_and_tabulates_them() {
-    let dir = PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("examples/scenarios");
+    let dir = common::workspace().join("examples/scenarios");
     let out = tempfile::tempdir().unwrap();
     let summaries = vtol::report::report(&dir, out.path()).expect("report");
     let n = vtol::report::scenarios(&dir).unwrap().len();

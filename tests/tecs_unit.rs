@@ -7,7 +7,7 @@ mod common;
 
 use common::*;
 use fmi::fmi2::import::Fmi2Import;
-use fmi::fmi2::instance::{CoSimulation, Common, ModelExchange};
+use fmi::fmi2::instance::{CoSimulation, Common};
 use fmi::traits::FmiInstance;
 use nalgebra::{UnitQuaternion, Vector3};
 use vtol_controllers::tailsitter::tecs::{NavState, TecsConfig, TecsController};
@@ -144,30 +144,14 @@ fn tecs_me_time_events_sample_the_same_sequence() {
     let want = library(n);
     let imp = import("tecs");
     let mut me = imp.instantiate_me("tecs_me", false, true).unwrap();
-    set_inputs(&imp, &mut me, 0);
-    FmiInstance::enter_initialization_mode(&mut me, None, 0.0, None).unwrap();
-    Common::exit_initialization_mode(&mut me).unwrap();
-    let mut flags = fmi::EventFlags::default();
-    me.new_discrete_states(&mut flags).unwrap();
-    same(&outputs(&imp, &mut me), &want[0], "sample 0");
-    for (k, w) in want.iter().enumerate().skip(1) {
-        let te = flags.next_event_time.expect("time event announced");
-        assert!((te - k as f64 * DT).abs() < 1e-12, "event {k} at {te}");
-        me.enter_continuous_time_mode().unwrap();
-        me.set_time(te).unwrap();
-        set_inputs(&imp, &mut me, k);
-        let (mut enter, mut term) = (false, false);
-        me.completed_integrator_step(true, &mut enter, &mut term)
-            .unwrap();
-        same(
-            &outputs(&imp, &mut me),
-            &want[k - 1],
-            &format!("held before event {k}"),
-        );
-        me.enter_event_mode().unwrap();
-        me.new_discrete_states(&mut flags).unwrap();
-        same(&outputs(&imp, &mut me), w, &format!("ME sample {k}"));
-    }
+    me_follows_samples(
+        &mut me,
+        DT,
+        &want,
+        &|me, k| set_inputs(&imp, me, k),
+        &|me| outputs(&imp, me),
+        &|a, b, what| same(a, b, what),
+    );
 }
 
 #[test]

@@ -141,3 +141,80 @@ pub fn rejects_parameter(id: &str, param: &str, value: f64) {
         "{id}: no error naming '{param}': {msgs:?}"
     );
 }
+
+/// Flies `examples/scenarios/<scenario>` through the packaged FMUs (no plot, output in a
+/// temporary directory), with `record_every` overriding the scenario's and `set` as `vtol
+/// run --set` takes it (`"component.variable=value"`), and checks that it completed; the
+/// report keeps the run and its recording.
+pub fn fly_scenario(
+    scenario: &str,
+    record_every: Option<usize>,
+    set: &[&str],
+) -> vtol::runner::RunReport {
+    fmu_path("flatness");
+    let out = tempfile::tempdir().unwrap();
+    let set = set
+        .iter()
+        .map(|s| {
+            let (name, value) = s.split_once('=').expect("component.variable=value");
+            (name.to_string(), vtol::value::Value::parse_loose(value))
+        })
+        .collect();
+    let report = vtol::runner::run(&vtol::runner::RunRequest {
+        target: workspace().join("examples/scenarios").join(scenario),
+        out_dir: Some(out.path().to_path_buf()),
+        stop_time: None,
+        step: None,
+        algorithm: None,
+        record_every,
+        set,
+        no_plot: true,
+    })
+    .expect("run");
+    assert!(
+        report.summary.completed,
+        "{scenario}: {:?}",
+        report.summary.error
+    );
+    report
+}
+
+/// Model Exchange against a sample sequence: the instance `me` (parameters set, not yet
+/// initialized) gets the inputs of sample 0 and is initialized, and its outputs are `want[0]`;
+/// at each announced time event `k dt` the inputs of sample k are set, the outputs are still
+/// `want[k − 1]` at the completed integrator step (held), and `want[k]` after the event.
+pub fn me_follows_samples<T>(
+    me: &mut fmi::fmi2::instance::InstanceME,
+    dt: f64,
+    want: &[T],
+    set_inputs: &dyn Fn(&mut fmi::fmi2::instance::InstanceME, usize),
+    outputs: &dyn Fn(&mut fmi::fmi2::instance::InstanceME) -> T,
+    same: &dyn Fn(&T, &T, &str),
+) {
+    use fmi::fmi2::instance::{Common, ModelExchange};
+    use fmi::traits::FmiInstance;
+    set_inputs(me, 0);
+    FmiInstance::enter_initialization_mode(me, None, 0.0, None).unwrap();
+    Common::exit_initialization_mode(me).unwrap();
+    let mut flags = fmi::EventFlags::default();
+    me.new_discrete_states(&mut flags).unwrap();
+    same(&outputs(me), &want[0], "sample 0");
+    for (k, w) in want.iter().enumerate().skip(1) {
+        let te = flags.next_event_time.expect("time event announced");
+        assert!((te - k as f64 * dt).abs() < 1e-12, "event {k} at {te}");
+        me.enter_continuous_time_mode().unwrap();
+        me.set_time(te).unwrap();
+        set_inputs(me, k);
+        let (mut enter, mut term) = (false, false);
+        me.completed_integrator_step(true, &mut enter, &mut term)
+            .unwrap();
+        same(
+            &outputs(me),
+            &want[k - 1],
+            &format!("held before event {k}"),
+        );
+        me.enter_event_mode().unwrap();
+        me.new_discrete_states(&mut flags).unwrap();
+        same(&outputs(me), w, &format!("ME sample {k}"));
+    }
+}

@@ -447,6 +447,18 @@ pub mod motor_propeller {
     }
 }
 
+/// The `sample_period` parameter at `vr`, s: an error naming it unless finite and > 0.
+pub fn sample_period(v: &Values, vr: Vr) -> Result<f64, Error> {
+    let period = v.real(vr);
+    if period.is_finite() && period > 0.0 {
+        Ok(period)
+    } else {
+        Err(Error::new(format!(
+            "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
+        )))
+    }
+}
+
 /// Logs `message` as a warning the first time only (`warned` remembers it, per instance and
 /// per kind of event): a sampled unit that meets the same condition every sample reports it
 /// once, with "(reported once)" appended.

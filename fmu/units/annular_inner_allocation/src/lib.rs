@@ -170,12 +170,7 @@ impl Unit for InnerAllocationUnit {
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
         let v = setup.values;
-        let period = v.real(SAMPLE_PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(Error::new(format!(
-                "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
-            )));
-        }
+        let period = unit_params::sample_period(v, SAMPLE_PERIOD)?;
         let mode = if v.boolean(USE_HOVER_ALLOCATION) {
             AllocationMode::Hover
         } else {

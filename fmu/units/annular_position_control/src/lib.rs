@@ -289,12 +289,7 @@ impl Unit for PositionControl {
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
         let v = setup.values;
-        let period = v.real(SAMPLE_PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(Error::new(format!(
-                "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
-            )));
-        }
+        let period = unit_params::sample_period(v, SAMPLE_PERIOD)?;
         let shaping = FeedForwardShaping {
             filter_time_constant: v.real(FEEDFORWARD_FILTER),
             max_angular_acceleration: v.real(MAX_FEEDFORWARD_ANGULAR_ACCELERATION),

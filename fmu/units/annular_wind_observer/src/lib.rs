@@ -146,12 +146,7 @@ impl Unit for WindObserverUnit {
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
         let v = setup.values;
-        let period = v.real(SAMPLE_PERIOD);
-        if !(period.is_finite() && period > 0.0) {
-            return Err(Error::new(format!(
-                "parameter 'sample_period' = {period}: must be finite and > 0 (s)"
-            )));
-        }
+        let period = unit_params::sample_period(v, SAMPLE_PERIOD)?;
         let params = observer_params(v)?;
         let vehicle = vehicle_params(v)?;
         let observer = WindObserver::new(vehicle, params).map_err(|e| lib_error(&e))?;
