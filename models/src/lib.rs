@@ -6,7 +6,9 @@
 //! world coordinates (`R = [x_b y_b z_b]`), SI units, angles in rad.
 
 pub mod annular;
+pub mod dual;
 pub mod honghu;
+pub mod jacobian;
 pub mod limits;
 pub mod propulsion;
 pub mod rigid_body;
