@@ -11,6 +11,7 @@
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, lift3};
 use crate::limits;
 
 /// A parameter that failed [`RigidBodyParams::validate`]; names the field and its value so the
@@ -154,11 +155,13 @@ impl Default for RigidBodyState {
 
 /// Normalises a raw `(w, x, y, z)` quaternion; zero or non-finite norm gives the identity
 /// (ARCHITECTURE.md §4.8: a zero quaternion input is treated as the identity).
+///
+/// Generic: the dual part is that of `q/|q|` (the identity branch is a constant).
 #[inline]
-fn normalized_quaternion(w: f64, x: f64, y: f64, z: f64) -> UnitQuaternion<f64> {
+pub(crate) fn normalized_quaternion<T: DualScalar>(w: T, x: T, y: T, z: T) -> UnitQuaternion<T> {
     let q = Quaternion::new(w, x, y, z);
     let n = q.norm();
-    if n > 0.0 && n.is_finite() {
+    if n.re() > 0.0 && n.re().is_finite() {
         UnitQuaternion::new_unchecked(q / n)
     } else {
         UnitQuaternion::identity()
@@ -205,11 +208,30 @@ pub struct BodyWrench {
     pub aero_moment: Vector3<f64>,
 }
 
+impl BodyWrench {
+    /// Length of the input array `T τ(3) f_a(3) M_a(3)`.
+    pub const DIM: usize = 10;
+
+    /// The wrench as the array `T τ(3) f_a(3) M_a(3)`, the input order of the
+    /// `tailsitter_dynamics` unit and of [`derivatives_generic`].
+    pub fn to_array(&self) -> [f64; 10] {
+        let (t, f, m) = (&self.torque, &self.aero_force, &self.aero_moment);
+        [self.thrust, t.x, t.y, t.z, f.x, f.y, f.z, m.x, m.y, m.z]
+    }
+}
+
 /// Body-frame specific force `(T e1 + f_a) / m`: the non-gravitational acceleration of eq. (1b)
 /// before rotation by `R`, i.e. what an ideal accelerometer at the centre of mass reads.
 #[inline]
 pub fn specific_force(p: &RigidBodyParams, u: &BodyWrench) -> Vector3<f64> {
-    (Vector3::new(u.thrust, 0.0, 0.0) + u.aero_force) / p.mass
+    specific_force_generic(p, &u.to_array())
+}
+
+/// [`specific_force`] over any [`DualScalar`], for the wrench array of
+/// [`BodyWrench::to_array`]: linear in the inputs.
+#[inline]
+pub fn specific_force_generic<T: DualScalar>(p: &RigidBodyParams, u: &[T; 10]) -> Vector3<T> {
+    (Vector3::new(u[0], T::zero(), T::zero()) + Vector3::new(u[4], u[5], u[6])) / T::from(p.mass)
 }
 
 /// Time derivative of the FMI state array under eq. (1), for constant inputs `u`.
@@ -218,24 +240,40 @@ pub fn specific_force(p: &RigidBodyParams, u: &BodyWrench) -> Vector3<f64> {
 /// `R`, while `q̇` uses the raw `q` (its norm is then a first integral, `q·q̇ = 0`).
 #[inline]
 pub fn derivatives(p: &RigidBodyParams, x: &[f64; 13], u: &BodyWrench) -> [f64; 13] {
+    derivatives_generic(p, x, &u.to_array())
+}
+
+/// [`derivatives`] over any [`DualScalar`] (Lu et al. 2023, eq. (1a)–(1d)), with the inputs
+/// as the array of [`BodyWrench::to_array`]. Smooth in the state and inputs except at the
+/// zero quaternion (the identity attitude is then a constant branch).
+#[inline]
+pub fn derivatives_generic<T: DualScalar>(
+    p: &RigidBodyParams,
+    x: &[T; 13],
+    u: &[T; 10],
+) -> [T; 13] {
     let v = Vector3::new(x[3], x[4], x[5]);
     let q_raw = Quaternion::new(x[6], x[7], x[8], x[9]);
     let w = Vector3::new(x[10], x[11], x[12]);
     let r = normalized_quaternion(x[6], x[7], x[8], x[9]).to_rotation_matrix();
+    let torque = Vector3::new(u[1], u[2], u[3]);
+    let aero_moment = Vector3::new(u[7], u[8], u[9]);
 
     // (1a) ṗ = v.
     let p_dot = v;
     // (1b) v̇ = g + a_T R e1 + R f_a / m, with a_T = T/m: g + R (T e1 + f_a)/m.
-    let v_dot = p.gravity + r * specific_force(p, u);
+    let v_dot = lift3::<T>(&p.gravity) + r * specific_force_generic(p, u);
     // (1c) Ṙ = R[ω] in quaternion form: q̇ = ½ q ⊗ (0, ω), ω in body axes.
-    let q_dot = q_raw * Quaternion::from_imag(w) * 0.5;
+    let q_dot = q_raw * Quaternion::from_imag(w) * T::from(0.5);
     // (1d) J ω̇ = τ + M_a − ω × Jω. A singular J (unvalidated params) gives NaN, not a panic.
-    let jw = p.inertia * w;
-    let rhs = u.torque + u.aero_moment - w.cross(&jw);
+    let jw = p.inertia.map(T::from) * w;
+    let rhs = torque + aero_moment - w.cross(&jw);
     let w_dot = p
         .inertia
         .try_inverse()
-        .map_or(Vector3::repeat(f64::NAN), |j_inv| j_inv * rhs);
+        .map_or(Vector3::repeat(T::from(f64::NAN)), |j_inv| {
+            j_inv.map(T::from) * rhs
+        });
 
     [
         p_dot.x, p_dot.y, p_dot.z, v_dot.x, v_dot.y, v_dot.z, q_dot.w, q_dot.i, q_dot.j, q_dot.k,

@@ -7,6 +7,7 @@
 use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, asin, atan2, clamp, norm, sin_cos};
 use crate::{honghu, limits};
 
 mod envelope;
@@ -187,17 +188,17 @@ impl AeroParams {
 /// low-airspeed branch starts at 0.5 m/s, the nominal velocity noise is 5 cm/s).
 pub const ANGLE_MIN_AIRSPEED: f64 = 1e-3;
 
-/// Airspeed and aerodynamic angles (eq. (8)–(9)).
+/// Airspeed and aerodynamic angles (eq. (8)–(9)), in f64 or any [`DualScalar`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AirData {
+pub struct AirData<T = f64> {
     /// Airspeed `v_a^B = Rᵀ (v − w)` in body axes, m/s.
-    pub airspeed_body: Vector3<f64>,
+    pub airspeed_body: Vector3<T>,
     /// Airspeed V = ‖v_a‖, m/s.
-    pub airspeed: f64,
+    pub airspeed: T,
     /// Angle of attack α = atan2(v_z^B, v_x^B) ∈ (−π, π], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
-    pub angle_of_attack: f64,
+    pub angle_of_attack: T,
     /// Sideslip β = asin(v_y^B / V) ∈ [−π/2, π/2], rad; 0 below [`ANGLE_MIN_AIRSPEED`].
-    pub sideslip: f64,
+    pub sideslip: T,
 }
 
 /// Eq. (8)–(9) from world velocity and wind (NED) and the body-to-world attitude. α uses the
@@ -207,15 +208,27 @@ pub fn air_data(
     attitude: &UnitQuaternion<f64>,
     wind: &Vector3<f64>,
 ) -> AirData {
+    air_data_generic(velocity, attitude, wind)
+}
+
+/// [`air_data`] over any [`DualScalar`]. Below [`ANGLE_MIN_AIRSPEED`] the angles are the
+/// constant 0 (dual part 0), and so is the derivative of V at V = 0 (a cone point: V has no
+/// derivative there); α takes its derivative from `(v_x dv_z − v_z dv_x)/(v_x² + v_z²)`, finite
+/// at α = ±90°; β's clamp at ±1 (only reached through rounding) gives a zero derivative.
+pub fn air_data_generic<T: DualScalar>(
+    velocity: &Vector3<T>,
+    attitude: &UnitQuaternion<T>,
+    wind: &Vector3<T>,
+) -> AirData<T> {
     let airspeed_body = attitude.inverse_transform_vector(&(velocity - wind));
-    let airspeed = airspeed_body.norm();
-    let (angle_of_attack, sideslip) = if airspeed >= ANGLE_MIN_AIRSPEED {
+    let airspeed = norm(&airspeed_body);
+    let (angle_of_attack, sideslip) = if airspeed.re() >= ANGLE_MIN_AIRSPEED {
         (
-            airspeed_body.z.atan2(airspeed_body.x),
-            (airspeed_body.y / airspeed).clamp(-1.0, 1.0).asin(),
+            atan2(airspeed_body.z, airspeed_body.x),
+            asin(clamp(airspeed_body.y / airspeed, -1.0, 1.0)),
         )
     } else {
-        (0.0, 0.0)
+        (T::zero(), T::zero())
     };
     AirData {
         airspeed_body,
@@ -234,15 +247,16 @@ pub struct TailsitterAero {
     pub table: AeroTable,
 }
 
-/// Aerodynamic force and moment in body axes with the air data they came from.
+/// Aerodynamic force and moment in body axes with the air data they came from, in f64 or any
+/// [`DualScalar`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct AeroOutput {
+pub struct AeroOutput<T = f64> {
     /// `f_a`, N, body axes (eq. (3), (6)).
-    pub force_body: Vector3<f64>,
+    pub force_body: Vector3<T>,
     /// `M_a`, N·m, body axes about the centre of gravity (eq. (4)–(5) plus rate damping).
-    pub moment_body: Vector3<f64>,
+    pub moment_body: Vector3<T>,
     /// Airspeed and angles (eq. (8)–(9)).
-    pub air: AirData,
+    pub air: AirData<T>,
 }
 
 impl TailsitterAero {
@@ -272,8 +286,22 @@ impl TailsitterAero {
         angular_velocity: &Vector3<f64>,
         wind: &Vector3<f64>,
     ) -> AeroOutput {
-        let air = air_data(velocity, attitude, wind);
-        if air.airspeed == 0.0 {
+        self.evaluate_generic(velocity, attitude, angular_velocity, wind)
+    }
+
+    /// [`evaluate`](Self::evaluate) over any [`DualScalar`] (Lu et al. 2023, eq. (3)–(11)):
+    /// the same operations, so `T = f64` gives its results bit for bit. The derivative is exact
+    /// where the loads are smooth; at V = 0 the loads are the constant zero, below
+    /// [`ANGLE_MIN_AIRSPEED`] the coefficients are held at (0, 0) (see [`air_data_generic`]).
+    pub fn evaluate_generic<T: DualScalar>(
+        &self,
+        velocity: &Vector3<T>,
+        attitude: &UnitQuaternion<T>,
+        angular_velocity: &Vector3<T>,
+        wind: &Vector3<T>,
+    ) -> AeroOutput<T> {
+        let air = air_data_generic(velocity, attitude, wind);
+        if air.airspeed.re() == 0.0 {
             return AeroOutput {
                 force_body: Vector3::zeros(),
                 moment_body: Vector3::zeros(),
@@ -281,22 +309,19 @@ impl TailsitterAero {
             };
         }
         let p = &self.params;
-        let c = self.table.coefficients(air.angle_of_attack, air.sideslip);
-        let (sa, ca) = air.angle_of_attack.sin_cos();
-        let qs = 0.5 * p.air_density * air.airspeed * air.airspeed * p.wing_area;
-        let force_body = qs
-            * Vector3::new(
-                -c.drag * ca + c.lift * sa,
-                c.side,
-                -c.drag * sa - c.lift * ca,
-            );
-        let damping = 0.5 * p.air_density * air.airspeed * p.wing_area;
+        let [lift, drag, side, roll, pitch, yaw] = self
+            .table
+            .coefficients_generic(air.angle_of_attack, air.sideslip);
+        let (sa, ca) = sin_cos(air.angle_of_attack);
+        let qs = T::from(0.5 * p.air_density) * air.airspeed * air.airspeed * p.wing_area;
+        let force_body = Vector3::new(-drag * ca + lift * sa, side, -drag * sa - lift * ca) * qs;
+        let damping = T::from(0.5 * p.air_density) * air.airspeed * p.wing_area;
         let (b, cbar) = (p.span, p.mean_chord);
         let w = angular_velocity;
         let moment_body = Vector3::new(
-            qs * b * c.roll + damping * 0.5 * b * b * p.roll_damping * w.x,
-            qs * cbar * c.pitch + damping * 0.5 * cbar * cbar * p.pitch_damping * w.y,
-            qs * b * c.yaw + damping * 0.5 * b * b * p.yaw_damping * w.z,
+            qs * b * roll + damping * 0.5 * b * b * p.roll_damping * w.x,
+            qs * cbar * pitch + damping * 0.5 * cbar * cbar * p.pitch_damping * w.y,
+            qs * b * yaw + damping * 0.5 * b * b * p.yaw_damping * w.z,
         );
         AeroOutput {
             force_body,

@@ -27,6 +27,7 @@ use rand::Rng;
 use rand_pcg::Pcg64;
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, atan, clamp, lift3, max_c, powf, sqrt};
 use crate::limits;
 
 /// One international foot, m.
@@ -181,31 +182,42 @@ impl WindParams {
 }
 
 /// Altitude in ft used by the low-altitude model: clamped to [10, 1000] ft (NaN → 10 ft).
+/// Generic: outside the clamp (and for NaN) the derivative is 0.
 #[inline]
-fn altitude_ft(altitude_m: f64) -> f64 {
+fn altitude_ft<T: DualScalar>(altitude_m: T) -> T {
     let h = altitude_m / FOOT;
-    if h.is_nan() {
-        H_MIN_FT
+    if h.re().is_nan() {
+        T::from(H_MIN_FT)
     } else {
-        h.clamp(H_MIN_FT, H_MAX_FT)
+        clamp(h, H_MIN_FT, H_MAX_FT)
     }
 }
 
 /// MIL-F-8785C low-altitude turbulence intensities `(σu, σv, σw)`, m/s, for W20 in m/s:
 /// `σw = 0.1 W20`, `σu = σv = σw / (0.177 + 0.000823 h)^0.4`, h in ft (MIL-HDBK-1797 fig. 262).
 pub fn turbulence_sigma_law(w20: f64, altitude_m: f64) -> Vector3<f64> {
+    turbulence_sigma_law_generic(w20, altitude_m)
+}
+
+/// [`turbulence_sigma_law`] over any [`DualScalar`] altitude (smooth inside [10, 1000] ft).
+pub fn turbulence_sigma_law_generic<T: DualScalar>(w20: f64, altitude_m: T) -> Vector3<T> {
     let h = altitude_ft(altitude_m);
     let sw = 0.1 * w20;
-    let su = sw / (0.177 + 0.000823 * h).powf(0.4);
-    Vector3::new(su, su, sw)
+    let su = T::from(sw) / powf(h * 0.000823 + 0.177, 0.4);
+    Vector3::new(su, su, T::from(sw))
 }
 
 /// MIL-F-8785C low-altitude scale lengths `(Lu, Lv, Lw)`, m: `Lw = h`,
 /// `Lu = Lv = h / (0.177 + 0.000823 h)^1.2`, h in ft (converted back to m).
 pub fn turbulence_length_law(altitude_m: f64) -> Vector3<f64> {
+    turbulence_length_law_generic(altitude_m)
+}
+
+/// [`turbulence_length_law`] over any [`DualScalar`] altitude (smooth inside [10, 1000] ft).
+pub fn turbulence_length_law_generic<T: DualScalar>(altitude_m: T) -> Vector3<T> {
     let h = altitude_ft(altitude_m);
-    let lu = h / (0.177 + 0.000823 * h).powf(1.2);
-    Vector3::new(lu, lu, h) * FOOT
+    let lu = h / powf(h * 0.000823 + 0.177, 1.2);
+    Vector3::new(lu, lu, h) * T::from(FOOT)
 }
 
 /// Dryden one-sided temporal PSD, (m/s)²/(rad/s), normalised so that `∫₀^∞ Φ(ω) dω = σ²`
@@ -345,38 +357,46 @@ impl WindField {
     /// cosine and one square root per component, plus one `atan` per band edge for the
     /// (u, v) pair and for w.
     pub fn turbulence_uvw(&self, t: f64, altitude_m: f64) -> Vector3<f64> {
+        self.turbulence_uvw_generic(t, altitude_m)
+    }
+
+    /// [`turbulence_uvw`](Self::turbulence_uvw) over any [`DualScalar`] altitude. The
+    /// frequencies and phases are fixed at construction (the sampled, seeded part), so for a
+    /// given `t` the turbulence is a deterministic function of the altitude, smooth inside
+    /// [10, 1000] ft and constant outside (the clamp of the MIL-F-8785C law).
+    pub fn turbulence_uvw_generic<T: DualScalar>(&self, t: f64, altitude_m: T) -> Vector3<T> {
         if self.params.turbulence_w20 == 0.0 {
             return Vector3::zeros();
         }
-        let sigma = self.turbulence_sigma(altitude_m);
-        let len = self.turbulence_length(altitude_m);
+        let sigma = turbulence_sigma_law_generic(self.params.turbulence_w20, altitude_m);
+        let len = turbulence_length_law_generic(altitude_m);
         let n = self.edges.len() - 1;
         let (s2u, s2w) = (sigma.x * sigma.x, sigma.z * sigma.z);
         let a_uv = len.x / self.airspeed;
         let a_w = len.z / self.airspeed;
-        let (mut u, mut v, mut w) = (0.0, 0.0, 0.0);
+        let (mut u, mut v, mut w) = (T::zero(), T::zero(), T::zero());
         // Cumulative fractions at the lower edge of the current band; the first band starts
         // at ω = 0 so the low-frequency tail is kept.
-        let (mut fu0, mut fv0, mut fw0) = (0.0, 0.0, 0.0);
+        let (mut fu0, mut fv0, mut fw0) = (T::zero(), T::zero(), T::zero());
         for k in 0..n {
             let (fu1, fv1, fw1) = if k + 1 == n {
                 // Last band extends to ω = ∞: the high-frequency tail is kept.
-                (1.0, 1.0, 1.0)
+                (T::one(), T::one(), T::one())
             } else {
                 let e = self.edges[k + 1];
                 let x = a_uv * e;
-                let at = x.atan();
+                let at = atan(x);
                 let y = a_w * e;
                 (
-                    FRAC_2_PI * at,
-                    FRAC_1_PI * (2.0 * at - x / (1.0 + x * x)),
-                    FRAC_1_PI * (2.0 * y.atan() - y / (1.0 + y * y)),
+                    at * FRAC_2_PI,
+                    (at * 2.0 - x / (x * x + 1.0)) * FRAC_1_PI,
+                    (atan(y) * 2.0 - y / (y * y + 1.0)) * FRAC_1_PI,
                 )
             };
             // A_k = sqrt(2 ∫_band Φ dω) (Shinozuka; the exact form of sqrt(2 Φ(ω_k) Δω_k)).
-            let au = (2.0 * s2u * (fu1 - fu0)).max(0.0).sqrt();
-            let av = (2.0 * s2u * (fv1 - fv0)).max(0.0).sqrt();
-            let aw = (2.0 * s2w * (fw1 - fw0)).max(0.0).sqrt();
+            let au = sqrt(max_c(s2u * 2.0 * (fu1 - fu0), 0.0));
+            let av = sqrt(max_c(s2u * 2.0 * (fv1 - fv0), 0.0));
+            let aw = sqrt(max_c(s2w * 2.0 * (fw1 - fw0), 0.0));
             u += au * (self.omega[0][k] * t + self.phase[0][k]).cos();
             v += av * (self.omega[1][k] * t + self.phase[1][k]).cos();
             w += aw * (self.omega[2][k] * t + self.phase[2][k]).cos();
@@ -388,9 +408,16 @@ impl WindField {
     /// Wind velocity (velocity of the air) at time `t` and NED `position`, m/s: mean wind +
     /// Dryden turbulence rotated into NED + 1-cosine gust. Altitude is `−position.z`.
     pub fn velocity(&self, t: f64, position: &Vector3<f64>) -> Vector3<f64> {
+        self.velocity_generic(t, position)
+    }
+
+    /// [`velocity`](Self::velocity) over any [`DualScalar`] position: the wind unit's map.
+    /// Only the altitude enters (through the turbulence scales; the mean wind and the gust
+    /// depend on time alone), so the derivative is along `position.z` only, and exact.
+    pub fn velocity_generic<T: DualScalar>(&self, t: f64, position: &Vector3<T>) -> Vector3<T> {
         let p = &self.params;
-        let turbulence = self.axes * self.turbulence_uvw(t, -position.z);
+        let turbulence = self.axes.map(T::from) * self.turbulence_uvw_generic(t, -position.z);
         let gust = one_minus_cosine_gust(&p.gust_amplitude, p.gust_start, p.gust_duration, t);
-        p.mean_wind + turbulence + gust
+        lift3::<T>(&p.mean_wind) + turbulence + lift3::<T>(&gust)
     }
 }

@@ -18,6 +18,7 @@
 use nalgebra::Vector3;
 
 use super::PropulsionParams;
+use crate::dual::{DualScalar, clamp, sqrt};
 
 /// Full-throttle thrust of one rotor, `k_f ω_max²`, N.
 #[inline]
@@ -29,36 +30,50 @@ pub fn max_rotor_thrust(p: &PropulsionParams) -> f64 {
 /// value). The flag is true if any entry was NaN or outside [0, 1], for the FMU to report.
 #[inline]
 pub fn sanitize_command(command: &[f64; 4]) -> ([f64; 4], bool) {
-    let mut out = [0.0; 4];
-    let mut flagged = false;
-    for (o, &u) in out.iter_mut().zip(command) {
-        if u.is_nan() {
-            flagged = true;
-        } else {
-            flagged |= !(0.0..=1.0).contains(&u);
-            *o = u.clamp(0.0, 1.0);
-        }
+    let flagged = command.iter().any(|u| !(0.0..=1.0).contains(u));
+    (command.map(sanitize), flagged)
+}
+
+/// One throttle command clamped into [0, 1], NaN as 0, over any [`DualScalar`] (a clamped or
+/// NaN command has a zero derivative).
+#[inline]
+fn sanitize<T: DualScalar>(u: T) -> T {
+    if u.re().is_nan() {
+        T::zero()
+    } else {
+        clamp(u, 0.0, 1.0)
     }
-    (out, flagged)
 }
 
 /// Steady-state rotor speeds for a command, `ω_max √u` (command sanitised first), rad/s.
 #[inline]
 pub fn steady_state_speed(p: &PropulsionParams, command: &[f64; 4]) -> [f64; 4] {
-    let (u, _) = sanitize_command(command);
-    u.map(|ui| p.max_rotor_speed * ui.sqrt())
+    steady_state_speed_generic(p, command)
+}
+
+/// [`steady_state_speed`] over any [`DualScalar`]; at `u = 0` the derivative of `√u`
+/// (infinite) is taken as 0, the value of the clamped branch.
+#[inline]
+pub fn steady_state_speed_generic<T: DualScalar>(p: &PropulsionParams, command: &[T; 4]) -> [T; 4] {
+    command.map(|u| sqrt(sanitize(u)) * p.max_rotor_speed)
 }
 
 /// Rotor speed derivatives of the motor lag, rad/s². Commands are sanitised first
 /// ([`sanitize_command`]), so the result is finite for any finite speed.
 #[inline]
 pub fn derivatives(p: &PropulsionParams, rotor_speed: &[f64; 4], command: &[f64; 4]) -> [f64; 4] {
-    let target = steady_state_speed(p, command);
-    let mut d = [0.0; 4];
-    for i in 0..4 {
-        d[i] = (target[i] - rotor_speed[i]) / p.time_constant;
-    }
-    d
+    derivatives_generic(p, rotor_speed, command)
+}
+
+/// [`derivatives`] over any [`DualScalar`] (see [`steady_state_speed_generic`] for `u = 0`).
+#[inline]
+pub fn derivatives_generic<T: DualScalar>(
+    p: &PropulsionParams,
+    rotor_speed: &[T; 4],
+    command: &[T; 4],
+) -> [T; 4] {
+    let target = steady_state_speed_generic(p, command);
+    std::array::from_fn(|i| (target[i] - rotor_speed[i]) / p.time_constant)
 }
 
 /// Exact solution of the lag over `h` seconds with the command held (zero-order hold):

@@ -39,6 +39,7 @@
 use nalgebra::{Matrix4, UnitQuaternion, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, abs, lift3};
 use crate::{honghu, limits};
 
 mod ideal;
@@ -47,8 +48,8 @@ pub mod motor;
 pub mod propeller;
 
 pub use ideal::{
-    derivatives, max_rotor_thrust, rotor_thrusts, sanitize_command, steady_state_speed,
-    steady_state_wrench, step, wrench,
+    derivatives, derivatives_generic, max_rotor_thrust, rotor_thrusts, sanitize_command,
+    steady_state_speed, steady_state_speed_generic, steady_state_wrench, step, wrench,
 };
 pub use mixer::{MixResult, Mixer, mix};
 pub use motor::MotorParams;
@@ -251,12 +252,26 @@ pub fn wrench_from_loads(
     thrusts: &[f64; 4],
     reaction: &[f64; 4],
 ) -> (f64, Vector3<f64>) {
-    let mut thrust = 0.0;
+    wrench_from_loads_generic(p, thrusts, reaction)
+}
+
+/// [`wrench_from_loads`] over any [`DualScalar`] (linear in the loads).
+#[inline]
+pub fn wrench_from_loads_generic<T: DualScalar>(
+    p: &PropulsionParams,
+    thrusts: &[T; 4],
+    reaction: &[T; 4],
+) -> (T, Vector3<T>) {
+    let mut thrust = T::zero();
     let mut torque = Vector3::zeros();
     for i in 0..4 {
         thrust += thrusts[i];
-        torque += p.rotor_positions[i].cross(&Vector3::new(thrusts[i], 0.0, 0.0));
-        torque.x += p.spin[i] * reaction[i];
+        torque += lift3::<T>(&p.rotor_positions[i]).cross(&Vector3::new(
+            thrusts[i],
+            T::zero(),
+            T::zero(),
+        ));
+        torque.x += reaction[i] * p.spin[i];
     }
     (thrust, torque)
 }
@@ -271,6 +286,16 @@ pub fn axial_airspeed(
     velocity: &Vector3<f64>,
     wind: &Vector3<f64>,
 ) -> f64 {
+    axial_airspeed_generic(attitude, velocity, wind)
+}
+
+/// [`axial_airspeed`] over any [`DualScalar`] (smooth).
+#[inline]
+pub fn axial_airspeed_generic<T: DualScalar>(
+    attitude: &UnitQuaternion<T>,
+    velocity: &Vector3<T>,
+    wind: &Vector3<T>,
+) -> T {
     (attitude * Vector3::x()).dot(&(velocity - wind))
 }
 
@@ -305,24 +330,25 @@ impl ModelKind {
     }
 }
 
-/// Everything a propulsion unit evaluates, per rotor and in total.
+/// Everything a propulsion unit evaluates, per rotor and in total, in f64 or any
+/// [`DualScalar`].
 #[derive(Clone, Copy, Debug, PartialEq)]
-pub struct PropulsionOutput {
+pub struct PropulsionOutput<T = f64> {
     /// Rotor accelerations `ω̇_i`, rad/s².
-    pub acceleration: [f64; 4],
+    pub acceleration: [T; 4],
     /// Rotor thrusts `T_i` along `x_b`, N.
-    pub rotor_thrust: [f64; 4],
+    pub rotor_thrust: [T; 4],
     /// Aerodynamic torques `Q_i` of the propellers, opposing their rotation (negative when
     /// windmilling), N·m.
-    pub rotor_torque: [f64; 4],
+    pub rotor_torque: [T; 4],
     /// Motor currents, A (0 in the ideal model, which has no motor).
-    pub current: [f64; 4],
+    pub current: [T; 4],
     /// Advance ratios `V/(nD)` ([`propeller::advance_ratio`]).
-    pub advance_ratio: [f64; 4],
+    pub advance_ratio: [T; 4],
     /// Total thrust along `x_b`, N.
-    pub thrust: f64,
+    pub thrust: T,
     /// Torque about the centre of mass, body FRD, N·m.
-    pub torque: Vector3<f64>,
+    pub torque: Vector3<T>,
 }
 
 /// A propulsion model: which model, the geometry (and the ideal model's constants), the motor
@@ -367,15 +393,22 @@ impl PropulsionModel {
     /// `v_axial` (ignored by the ideal model).
     #[inline]
     pub fn rotor_loads(&self, omega: f64, v_axial: f64) -> (f64, f64) {
+        self.rotor_loads_generic(omega, v_axial)
+    }
+
+    /// [`rotor_loads`](Self::rotor_loads) over any [`DualScalar`]: `k ω|ω|` (C¹) for the
+    /// ideal model, [`propeller::loads_generic`] for the physical one.
+    #[inline]
+    pub fn rotor_loads_generic<T: DualScalar>(&self, omega: T, v_axial: T) -> (T, T) {
         match self.kind {
             ModelKind::Ideal => {
-                let w2 = omega * omega.abs();
+                let w2 = omega * abs(omega);
                 (
-                    self.rotors.thrust_coefficient * w2,
-                    self.rotors.torque_coefficient * w2,
+                    w2 * self.rotors.thrust_coefficient,
+                    w2 * self.rotors.torque_coefficient,
                 )
             }
-            ModelKind::MotorPropeller => propeller::loads(&self.propeller, omega, v_axial),
+            ModelKind::MotorPropeller => propeller::loads_generic(&self.propeller, omega, v_axial),
         }
     }
 
@@ -383,34 +416,50 @@ impl PropulsionModel {
     /// throttle commands `command` (clamped to [0, 1], NaN as 0) and the axial airspeed
     /// `v_axial` (m/s, [`axial_airspeed`]).
     pub fn evaluate(&self, speed: &[f64; 4], command: &[f64; 4], v_axial: f64) -> PropulsionOutput {
+        self.evaluate_generic(speed, command, v_axial)
+    }
+
+    /// [`evaluate`](Self::evaluate) over any [`DualScalar`], for the directional derivatives of
+    /// the `tailsitter_propulsion` unit: exact where the model is smooth, the derivative of the
+    /// branch taken at the clamps (throttle, current), the propeller curve's knots and the
+    /// ideal model's `√u` at `u = 0` (see the `_generic` functions it calls).
+    pub fn evaluate_generic<T: DualScalar>(
+        &self,
+        speed: &[T; 4],
+        command: &[T; 4],
+        v_axial: T,
+    ) -> PropulsionOutput<T> {
+        let zero = [T::zero(); 4];
         let mut out = PropulsionOutput {
-            acceleration: [0.0; 4],
-            rotor_thrust: [0.0; 4],
-            rotor_torque: [0.0; 4],
-            current: [0.0; 4],
-            advance_ratio: speed.map(|w| propeller::advance_ratio(&self.propeller, w, v_axial)),
-            thrust: 0.0,
+            acceleration: zero,
+            rotor_thrust: zero,
+            rotor_torque: zero,
+            current: zero,
+            advance_ratio: speed
+                .map(|w| propeller::advance_ratio_generic(&self.propeller, w, v_axial)),
+            thrust: T::zero(),
             torque: Vector3::zeros(),
         };
-        let mut reaction = [0.0; 4];
+        let mut reaction = zero;
         if self.kind == ModelKind::Ideal {
-            out.acceleration = derivatives(&self.rotors, speed, command);
+            out.acceleration = ideal::derivatives_generic(&self.rotors, speed, command);
         }
         for i in 0..4 {
-            let (t, q) = self.rotor_loads(speed[i], v_axial);
+            let (t, q) = self.rotor_loads_generic(speed[i], v_axial);
             out.rotor_thrust[i] = t;
             out.rotor_torque[i] = q;
             reaction[i] = q;
             if self.kind == ModelKind::MotorPropeller {
-                let current = self.motor.current(command[i], speed[i]);
-                let shaft = self.motor.shaft_torque(current, speed[i]);
+                let current = self.motor.current_generic(command[i], speed[i]);
+                let shaft = self.motor.shaft_torque_generic(current, speed[i]);
                 out.current[i] = current;
                 out.acceleration[i] = (shaft - q) / self.motor.rotor_inertia;
                 // The airframe takes the whole shaft torque, Q + J_r ω̇.
                 reaction[i] = shaft;
             }
         }
-        (out.thrust, out.torque) = wrench_from_loads(&self.rotors, &out.rotor_thrust, &reaction);
+        (out.thrust, out.torque) =
+            wrench_from_loads_generic(&self.rotors, &out.rotor_thrust, &reaction);
         out
     }
 

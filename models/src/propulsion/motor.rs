@@ -25,6 +25,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, clamp, tanh};
 use crate::honghu;
 use crate::limits;
 
@@ -147,21 +148,39 @@ impl MotorParams {
     /// `omega`, rad/s.
     #[inline]
     pub fn current(&self, u: f64, omega: f64) -> f64 {
-        let u = if u.is_nan() { 0.0 } else { u.clamp(0.0, 1.0) };
-        let i = (u * self.supply_voltage - self.torque_constant * omega) / self.resistance;
+        self.current_generic(u, omega)
+    }
+
+    /// [`current`](Self::current) over any [`DualScalar`]: linear in `u` and `omega` between
+    /// the clamps; a clamped throttle or current (including a NaN throttle, read as 0) has a
+    /// zero derivative, at the clamp bounds themselves the derivative of the linear law.
+    #[inline]
+    pub fn current_generic<T: DualScalar>(&self, u: T, omega: T) -> T {
+        let u = if u.re().is_nan() {
+            T::zero()
+        } else {
+            clamp(u, 0.0, 1.0)
+        };
+        let i = (u * self.supply_voltage - omega * self.torque_constant) / self.resistance;
         let floor = if self.regenerative_braking {
             -self.current_limit
         } else {
             0.0
         };
-        i.clamp(floor, self.current_limit)
+        clamp(i, floor, self.current_limit)
     }
 
     /// Shaft torque delivered to the propeller (and reacted by the airframe), N·m:
     /// `K_t (I − I_0 s(ω))`.
     #[inline]
     pub fn shaft_torque(&self, current: f64, omega: f64) -> f64 {
-        let friction = self.no_load_current * (omega / FRICTION_FADE_SPEED).tanh();
-        self.torque_constant * (current - friction)
+        self.shaft_torque_generic(current, omega)
+    }
+
+    /// [`shaft_torque`](Self::shaft_torque) over any [`DualScalar`] (smooth).
+    #[inline]
+    pub fn shaft_torque_generic<T: DualScalar>(&self, current: T, omega: T) -> T {
+        let friction = T::from(self.no_load_current) * tanh(omega / FRICTION_FADE_SPEED);
+        (current - friction) * self.torque_constant
     }
 }

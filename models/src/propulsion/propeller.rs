@@ -24,6 +24,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use crate::dual::{DualScalar, abs, max_c};
 use crate::honghu;
 use crate::limits;
 
@@ -90,33 +91,45 @@ impl PropellerParams {
 
 /// `(C_T, C_P)` at advance ratio `j` (the curve of the module docs; NaN gives NaN).
 pub fn coefficients(j: f64) -> (f64, f64) {
-    if j.is_nan() {
-        return (f64::NAN, f64::NAN);
+    coefficients_generic(j)
+}
+
+/// [`coefficients`] over any [`DualScalar`]: piecewise linear in J between the knots (the
+/// dual part is the slope of the segment the real part lies in; at a knot the segment above
+/// it), constant for J ≤ 0, `∝ J²` beyond the last knot.
+pub fn coefficients_generic<T: DualScalar>(j: T) -> (T, T) {
+    if j.re().is_nan() {
+        return (T::from(f64::NAN), T::from(f64::NAN));
     }
-    if j <= 0.0 {
-        return (KNOTS[0][1], KNOTS[0][2]);
+    if j.re() <= 0.0 {
+        return (T::from(KNOTS[0][1]), T::from(KNOTS[0][2]));
     }
-    if j >= LAST[0] {
+    if j.re() >= LAST[0] {
         let s = (j / LAST[0]) * (j / LAST[0]);
-        return (LAST[1] * s, LAST[2] * s);
+        return (s * LAST[1], s * LAST[2]);
     }
     // First knot strictly above j; j > 0 = KNOTS[0][0], so i ≥ 1.
-    let i = KNOTS.partition_point(|k| k[0] <= j);
+    let i = KNOTS.partition_point(|k| k[0] <= j.re());
     let (a, b) = (KNOTS[i - 1], KNOTS[i]);
     let t = (j - a[0]) / (b[0] - a[0]);
-    (a[1] + t * (b[1] - a[1]), a[2] + t * (b[2] - a[2]))
+    (t * (b[1] - a[1]) + a[1], t * (b[2] - a[2]) + a[2])
 }
 
 /// The advance ratio `V/(nD)` of a rotor at `omega` (rad/s) in the axial airspeed `v_axial`
 /// (m/s), for output: 0 for `V ≤ 0` (where the curve holds its static values), capped at
 /// [`MAX_REPORTED_ADVANCE_RATIO`] (a stopped rotor in a wind).
 pub fn advance_ratio(p: &PropellerParams, omega: f64, v_axial: f64) -> f64 {
-    if v_axial <= 0.0 {
-        return 0.0;
+    advance_ratio_generic(p, omega, v_axial)
+}
+
+/// [`advance_ratio`] over any [`DualScalar`]; the 0 and capped branches are constants.
+pub fn advance_ratio_generic<T: DualScalar>(p: &PropellerParams, omega: T, v_axial: T) -> T {
+    if v_axial.re() <= 0.0 {
+        return T::zero();
     }
-    let nd = omega.abs() / std::f64::consts::TAU * p.diameter;
-    if nd * MAX_REPORTED_ADVANCE_RATIO <= v_axial {
-        MAX_REPORTED_ADVANCE_RATIO
+    let nd = abs(omega) / std::f64::consts::TAU * p.diameter;
+    if (nd * MAX_REPORTED_ADVANCE_RATIO).re() <= v_axial.re() {
+        T::from(MAX_REPORTED_ADVANCE_RATIO)
     } else {
         v_axial / nd
     }
@@ -127,30 +140,39 @@ pub fn advance_ratio(p: &PropellerParams, omega: f64, v_axial: f64) -> f64 {
 /// `v_axial` (m/s). A negative torque drives the rotor (windmilling). Continuous in both
 /// arguments, finite for finite ones.
 pub fn loads(p: &PropellerParams, omega: f64, v_axial: f64) -> (f64, f64) {
+    loads_generic(p, omega, v_axial)
+}
+
+/// [`loads`] over any [`DualScalar`]. Continuous but only piecewise smooth: the dual part is
+/// the derivative of the branch taken (the knot segment of `coefficients_generic`, the stopped-
+/// rotor form `∝ V²` for `nD·J_last ≤ V`, the static values for `V ≤ 0`, the reversed-rotor
+/// term for `n < 0`), one-sided at the switching points.
+pub fn loads_generic<T: DualScalar>(p: &PropellerParams, omega: T, v_axial: T) -> (T, T) {
     let (rho, d) = (p.air_density, p.diameter);
     let n = omega / std::f64::consts::TAU;
-    let forward = n.max(0.0);
+    let forward = max_c(n, 0.0);
     // Stopped-rotor (J > LAST) form, ρ V² D² C/J², free of the division by n.
-    let stalled = |c: f64| c / (LAST[0] * LAST[0]) * rho * v_axial * v_axial * d * d;
-    let (mut thrust, mut torque) = if v_axial > 0.0 && forward * d * LAST[0] <= v_axial {
-        (
-            stalled(LAST[1]),
-            stalled(LAST[2]) * d / std::f64::consts::TAU,
-        )
-    } else {
-        let j = if v_axial > 0.0 {
-            v_axial / (forward * d)
+    let stalled = |c: f64| T::from(c / (LAST[0] * LAST[0]) * rho) * v_axial * v_axial * d * d;
+    let (mut thrust, mut torque) =
+        if v_axial.re() > 0.0 && (forward * d * LAST[0]).re() <= v_axial.re() {
+            (
+                stalled(LAST[1]),
+                stalled(LAST[2]) * d / std::f64::consts::TAU,
+            )
         } else {
-            0.0
+            let j = if v_axial.re() > 0.0 {
+                v_axial / (forward * d)
+            } else {
+                T::zero()
+            };
+            let (ct, cp) = coefficients_generic(j);
+            let q = T::from(rho) * forward * forward * d.powi(4);
+            (ct * q, cp * q * d / std::f64::consts::TAU)
         };
-        let (ct, cp) = coefficients(j);
-        let q = rho * forward * forward * d.powi(4);
-        (ct * q, cp * q * d / std::f64::consts::TAU)
-    };
-    if n < 0.0 {
-        let q = rho * n * n.abs() * d.powi(4);
-        thrust += KNOTS[0][1] * q;
-        torque += KNOTS[0][2] * q * d / std::f64::consts::TAU;
+    if n.re() < 0.0 {
+        let q = T::from(rho) * n * abs(n) * d.powi(4);
+        thrust += q * KNOTS[0][1];
+        torque += q * KNOTS[0][2] * d / std::f64::consts::TAU;
     }
     (thrust, torque)
 }

@@ -3,6 +3,8 @@
 //! `A y_i + B y_{i+1} + C M_i + D M_{i+1}`, `A = 1 − t`, `B = t`, `C = (A³ − A) h²/6`,
 //! `D = (B³ − B) h²/6`, where `M` are the second derivatives at the knots.
 
+use crate::dual::{DualScalar, clamp};
+
 /// Solves the tridiagonal system `a_i x_{i−1} + b_i x_i + c_i x_{i+1} = r_i` (Thomas).
 fn thomas(a: &[f64], b: &[f64], c: &[f64], r: &[f64], x: &mut [f64]) {
     let n = b.len();
@@ -82,14 +84,17 @@ pub(crate) fn periodic(x: &[f64], y: &[f64]) -> Vec<f64> {
 }
 
 /// Index of the cell `[x_i, x_{i+1}]` holding `v` (clamped to the grid) and `t ∈ [0, 1]`.
+///
+/// Generic: the cell comes from the real part; at a knot `t` carries the derivative of the cell
+/// to its right (the one-sided derivative of the piece taken), outside the grid 0.
 #[inline]
-pub(crate) fn locate(x: &[f64], v: f64) -> (usize, f64) {
+pub(crate) fn locate<T: DualScalar>(x: &[f64], v: T) -> (usize, T) {
     let n = x.len();
     if n < 2 {
-        return (0, 0.0);
+        return (0, T::zero());
     }
-    let i = x.partition_point(|&xi| xi <= v).clamp(1, n - 1) - 1;
-    let t = ((v - x[i]) / (x[i + 1] - x[i])).clamp(0.0, 1.0);
+    let i = x.partition_point(|&xi| xi <= v.re()).clamp(1, n - 1) - 1;
+    let t = clamp((v - x[i]) / (x[i + 1] - x[i]), 0.0, 1.0);
     (i, t)
 }
 
@@ -102,8 +107,8 @@ pub(crate) struct Weights {
 }
 
 #[inline]
-pub(crate) fn value_weights(t: f64, h: f64) -> [f64; 4] {
-    let a = 1.0 - t;
+pub(crate) fn value_weights<T: DualScalar>(t: T, h: f64) -> [T; 4] {
+    let a = T::one() - t;
     let b = t;
     let h6 = h * h / 6.0;
     [a, b, (a * a * a - a) * h6, (b * b * b - b) * h6]

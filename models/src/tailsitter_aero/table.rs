@@ -9,6 +9,7 @@ use serde::{Deserialize, Serialize};
 
 use super::spline;
 use super::{AeroError, Coefficients, Longitudinal};
+use crate::dual::{DualScalar, abs, clamp, with_value};
 use crate::limits;
 
 /// The column names of a coefficient CSV, in order.
@@ -322,12 +323,12 @@ impl AeroTable {
     }
 
     #[inline]
-    fn beta_value_weights(&self, beta: f64) -> (usize, usize, [f64; 4]) {
+    fn beta_value_weights<T: DualScalar>(&self, beta: T) -> (usize, usize, [T; 4]) {
         let nb = self.beta.len();
         if nb == 1 {
-            return (0, 0, [1.0, 0.0, 0.0, 0.0]);
+            return (0, 0, [T::one(), T::zero(), T::zero(), T::zero()]);
         }
-        let b = beta.clamp(self.beta[0], self.beta[nb - 1]);
+        let b = clamp(beta, self.beta[0], self.beta[nb - 1]);
         let (j, t) = spline::locate(&self.beta, b);
         (
             j,
@@ -338,21 +339,32 @@ impl AeroTable {
 
     /// The six coefficients at (α, β), radians. α wraps; β is clamped to the grid.
     pub fn coefficients(&self, alpha: f64, beta: f64) -> Coefficients {
-        let a = wrap_angle(alpha);
+        Coefficients::from_array(self.coefficients_generic(alpha, beta))
+    }
+
+    /// `[C_L, C_D, C_Y, C_l, C_m, C_n]` at (α, β) (eq. (5)) over any [`DualScalar`], the
+    /// spline of [`coefficients`](Self::coefficients) differentiated exactly: C² in α
+    /// everywhere (periodic spline), C² in β inside the grid. The cells come from the real
+    /// parts; at a knot the dual part is the derivative of the cell above it (the spline is C²
+    /// there, so both sides agree to rounding). Beyond the β grid (clamped) it is 0. A folded
+    /// (even or odd) coefficient at β = 0 uses the derivative of `+β`, which is exact for odd
+    /// data and 0 to rounding for even data.
+    pub fn coefficients_generic<T: DualScalar>(&self, alpha: T, beta: T) -> [T; 6] {
+        let a = with_value(wrap_angle(alpha.re()), alpha);
         let (i, t) = spline::locate(&self.alpha, a);
         let wa = spline::value_weights(t, self.alpha[i + 1] - self.alpha[i]);
         let raw = self.beta_value_weights(beta);
-        let folded = self.beta_value_weights(beta.abs());
-        let sign = if beta < 0.0 { -1.0 } else { 1.0 };
+        let folded = self.beta_value_weights(abs(beta));
+        let sign = if beta.re() < 0.0 { -1.0 } else { 1.0 };
         let nb = self.beta.len();
-        let mut out = [0.0; 6];
+        let mut out = [T::zero(); 6];
         for (k, o) in out.iter_mut().enumerate() {
             let ((j, j1, wb), s) = match self.parity[k] {
                 Parity::Even => (folded, 1.0),
                 Parity::Odd => (folded, sign),
                 Parity::None => (raw, 1.0),
             };
-            let corner = |n: &Node, ai: f64, ci: f64, bj: f64, dj: f64| {
+            let corner = |n: &Node, ai: T, ci: T, bj: T, dj: T| {
                 ai * (bj * n.y[k] + dj * n.mb[k]) + ci * (bj * n.ma[k] + dj * n.mab[k])
             };
             let (n00, n01) = (&self.nodes[i * nb + j], &self.nodes[i * nb + j1]);
@@ -360,13 +372,13 @@ impl AeroTable {
                 &self.nodes[(i + 1) * nb + j],
                 &self.nodes[(i + 1) * nb + j1],
             );
-            *o = s
-                * (corner(n00, wa[0], wa[2], wb[0], wb[2])
-                    + corner(n01, wa[0], wa[2], wb[1], wb[3])
-                    + corner(n10, wa[1], wa[3], wb[0], wb[2])
-                    + corner(n11, wa[1], wa[3], wb[1], wb[3]));
+            *o = (corner(n00, wa[0], wa[2], wb[0], wb[2])
+                + corner(n01, wa[0], wa[2], wb[1], wb[3])
+                + corner(n10, wa[1], wa[3], wb[0], wb[2])
+                + corner(n11, wa[1], wa[3], wb[1], wb[3]))
+                * s;
         }
-        Coefficients::from_array(out)
+        out
     }
 
     /// Longitudinal coefficients at β = 0: `c_x`, `c_z` (eq. (7b), (7d)) with their first and
