@@ -24,6 +24,8 @@ use super::noise::WingCoefficientNoise;
 use super::params::AnnularParams;
 use super::propeller::rotor_loads;
 use super::wing::wing_loads;
+use crate::dual::{DualScalar, acos, clamp, lift3, max_c, min_c};
+use crate::rigid_body::normalized_quaternion;
 
 /// State of eq. (5)–(9).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -115,6 +117,25 @@ pub struct AnnularInput {
     pub rotor_torque: Vector4<f64>,
 }
 
+impl AnnularInput {
+    /// Length of the input array `u(4) F(3) M(3) Q(4)`.
+    pub const DIM: usize = 14;
+
+    /// The inputs as the array `motor_input(4) force_body(3) moment_body(3) rotor_torque(4)`,
+    /// the input order of [`derivatives_generic`].
+    pub fn to_array(&self) -> [f64; 14] {
+        let (u, f, m, q) = (
+            &self.motor_input,
+            &self.force_body,
+            &self.moment_body,
+            &self.rotor_torque,
+        );
+        [
+            u[0], u[1], u[2], u[3], f.x, f.y, f.z, m.x, m.y, m.z, q[0], q[1], q[2], q[3],
+        ]
+    }
+}
+
 /// Time derivative of [`AnnularState`].
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct AnnularDerivative {
@@ -147,43 +168,97 @@ impl AnnularDerivative {
 }
 
 /// Clamps a motor voltage to what the ESC can apply; NaN → 0. `max`/`min` rather than
-/// `clamp`, which panics on a NaN bound (unvalidated parameters).
+/// `clamp`, which panics on a NaN bound (unvalidated parameters). Generic: a clamped voltage
+/// has a zero derivative.
 #[inline]
-fn applied_voltage(p: &AnnularParams, u: f64) -> f64 {
-    u.max(0.0).min(p.supply_voltage)
+fn applied_voltage<T: DualScalar>(p: &AnnularParams, u: T) -> T {
+    min_c(max_c(u, 0.0), p.supply_voltage)
 }
 
 /// Right-hand side of eq. (5)–(9) for the state `x` and inputs `u`.
 pub fn derivatives(p: &AnnularParams, x: &AnnularState, u: &AnnularInput) -> AnnularDerivative {
-    let w = &x.angular_velocity;
+    let d = rates(p, &x.to_array(), &x.attitude, &u.to_array());
+    let v = |k: usize| Vector3::new(d[k], d[k + 1], d[k + 2]);
+    AnnularDerivative {
+        position: v(0),
+        velocity: v(3),
+        attitude: Quaternion::new(d[6], d[7], d[8], d[9]),
+        angular_velocity: v(10),
+        rotor_speed: Vector4::new(d[13], d[14], d[15], d[16]),
+    }
+}
+
+/// The right-hand side of eq. (5)–(9) on the raw state array `x` (the order of
+/// [`AnnularState::to_array`]) with the inputs of [`AnnularInput::to_array`], over any
+/// [`DualScalar`]: what the `annular_dynamics` unit evaluates. As an ODE solver holds it, the
+/// quaternion is normalised for the rotation of eq. (6) while `q̇ = ½ q ⊗ (0, ω)` uses the raw
+/// `q` (a zero quaternion reads as the identity, a constant). Smooth except at the voltage
+/// clamps `[0, supply_voltage]`, where a clamped voltage has a zero derivative.
+pub fn derivatives_generic<T: DualScalar>(p: &AnnularParams, x: &[T; 17], u: &[T; 14]) -> [T; 17] {
+    let attitude = normalized_quaternion(x[6], x[7], x[8], x[9]);
+    rates(p, x, &attitude, u)
+}
+
+/// Tilt angle eq. (71) in NED, `arccos(−R_{2,2})`: the angle between `k_B` and up, rad, over
+/// any [`DualScalar`]. At zero tilt (and upside down) it is a cone point of the attitude and
+/// the dual part is 0.
+pub fn tilt_generic<T: DualScalar>(attitude: &UnitQuaternion<T>) -> T {
+    let k_b = attitude.transform_vector(&Vector3::z());
+    acos(clamp(-k_b.z, -1.0, 1.0))
+}
+
+/// Eq. (5)–(9) with the rotation of `attitude` and `q̇` from the raw quaternion `x[6..10]`.
+fn rates<T: DualScalar>(
+    p: &AnnularParams,
+    x: &[T; 17],
+    attitude: &UnitQuaternion<T>,
+    u: &[T; 14],
+) -> [T; 17] {
+    let w = Vector3::new(x[10], x[11], x[12]);
     // (9): rotor accelerations first; (8) needs them for the reaction −J_P ω̇_{P_i/B}.
-    let mut rotor_dot = Vector4::zeros();
-    let mut h_rotor = 0.0; // Σ J_P s_i w_i, along k_B
-    let mut h_rotor_dot = 0.0;
+    let mut rotor_dot = [T::zero(); 4];
+    let mut h_rotor = T::zero(); // Σ J_P s_i w_i, along k_B
+    let mut h_rotor_dot = T::zero();
     for i in 0..4 {
-        let ui = applied_voltage(p, u.motor_input[i]);
-        rotor_dot[i] = motor::rotor_acceleration(p, x.rotor_speed[i], ui, u.rotor_torque[i]);
-        h_rotor += p.rotor_inertia * p.rotor_spin[i] * x.rotor_speed[i];
-        h_rotor_dot += p.rotor_inertia * p.rotor_spin[i] * rotor_dot[i];
+        let ui = applied_voltage(p, u[i]);
+        rotor_dot[i] = motor::rotor_acceleration_generic(p, x[13 + i], ui, u[10 + i]);
+        h_rotor += x[13 + i] * (p.rotor_inertia * p.rotor_spin[i]);
+        h_rotor_dot += rotor_dot[i] * (p.rotor_inertia * p.rotor_spin[i]);
     }
     // (6): m v̇ = R F + m g (NED).
-    let v_dot = p.gravity + x.attitude.transform_vector(&u.force_body) / p.mass;
+    let force = Vector3::new(u[4], u[5], u[6]);
+    let v_dot = lift3::<T>(&p.gravity) + attitude.transform_vector(&force) / T::from(p.mass);
     // (7): q̇ = ½ q ⊗ (0, ω).
-    let q_dot = x.attitude.quaternion() * Quaternion::from_imag(*w) * 0.5;
+    let q_dot = Quaternion::new(x[6], x[7], x[8], x[9]) * Quaternion::from_imag(w) * T::from(0.5);
     // (8). A singular J (unvalidated params) gives NaN, not a panic.
-    let h = p.inertia * w + Vector3::new(0.0, 0.0, h_rotor);
-    let rhs = u.moment_body - Vector3::new(0.0, 0.0, h_rotor_dot) - w.cross(&h);
+    let h = p.inertia.map(T::from) * w + Vector3::new(T::zero(), T::zero(), h_rotor);
+    let moment = Vector3::new(u[7], u[8], u[9]);
+    let rhs = moment - Vector3::new(T::zero(), T::zero(), h_rotor_dot) - w.cross(&h);
     let w_dot = p
         .inertia
         .try_inverse()
-        .map_or(Vector3::repeat(f64::NAN), |j_inv| j_inv * rhs);
-    AnnularDerivative {
-        position: x.velocity,
-        velocity: v_dot,
-        attitude: q_dot,
-        angular_velocity: w_dot,
-        rotor_speed: rotor_dot,
-    }
+        .map_or(Vector3::repeat(T::from(f64::NAN)), |j_inv| {
+            j_inv.map(T::from) * rhs
+        });
+    [
+        x[3],
+        x[4],
+        x[5],
+        v_dot.x,
+        v_dot.y,
+        v_dot.z,
+        q_dot.w,
+        q_dot.i,
+        q_dot.j,
+        q_dot.k,
+        w_dot.x,
+        w_dot.y,
+        w_dot.z,
+        rotor_dot[0],
+        rotor_dot[1],
+        rotor_dot[2],
+        rotor_dot[3],
+    ]
 }
 
 /// Sum of the wing (eq. (11)–(15), with the coefficient noise `wing_noise`) and propeller

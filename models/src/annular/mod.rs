@@ -63,7 +63,8 @@ pub mod wing;
 
 pub use dynamics::{
     AnnularDerivative, AnnularInput, AnnularState, aero_and_propulsion_loads,
-    angular_momentum_world, derivatives, kinetic_energy, plant_input, rk4_step, rk4_step_closed,
+    angular_momentum_world, derivatives, derivatives_generic, kinetic_energy, plant_input,
+    rk4_step, rk4_step_closed,
 };
 pub use motor::{
     motor_current, motor_torque, rotor_acceleration, steady_state_speed, steady_state_voltage,

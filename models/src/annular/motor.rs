@@ -21,15 +21,21 @@ use nalgebra::Vector3;
 
 use super::params::AnnularParams;
 use super::propeller::rotor_coefficients;
+use crate::dual::DualScalar;
 
 /// Motor current `(u − K_m w)/R_m`, A, at speed `rotor_speed` (rad/s) and voltage `voltage` (V).
 pub fn motor_current(p: &AnnularParams, rotor_speed: f64, voltage: f64) -> f64 {
-    (voltage - p.motor_constant * rotor_speed) / p.motor_resistance
+    motor_current_generic(p, rotor_speed, voltage)
+}
+
+/// [`motor_current`] over any [`DualScalar`] (linear).
+pub fn motor_current_generic<T: DualScalar>(p: &AnnularParams, rotor_speed: T, voltage: T) -> T {
+    (voltage - rotor_speed * p.motor_constant) / p.motor_resistance
 }
 
 /// Motor torque `K_m (u − K_m w)/R_m`, N·m, on the rotor in its spin direction.
 pub fn motor_torque(p: &AnnularParams, rotor_speed: f64, voltage: f64) -> f64 {
-    p.motor_constant * motor_current(p, rotor_speed, voltage)
+    motor_current_generic(p, rotor_speed, voltage) * p.motor_constant
 }
 
 /// Rotor acceleration eq. (9), rad/s²: `(K_m (u − K_m w)/R_m − load_torque) / J_P`, where
@@ -42,7 +48,18 @@ pub fn rotor_acceleration(
     voltage: f64,
     load_torque: f64,
 ) -> f64 {
-    (motor_torque(p, rotor_speed, voltage) - load_torque) / p.rotor_inertia
+    rotor_acceleration_generic(p, rotor_speed, voltage, load_torque)
+}
+
+/// [`rotor_acceleration`] over any [`DualScalar`] (Gill & D'Andrea 2020, eq. (9); linear).
+pub fn rotor_acceleration_generic<T: DualScalar>(
+    p: &AnnularParams,
+    rotor_speed: T,
+    voltage: T,
+    load_torque: T,
+) -> T {
+    (motor_current_generic(p, rotor_speed, voltage) * p.motor_constant - load_torque)
+        / p.rotor_inertia
 }
 
 /// The speed at which eq. (9) is in equilibrium, rad/s: the torque balance

@@ -27,15 +27,22 @@ use nalgebra::{Matrix3, Matrix4, Vector3, Vector4};
 use serde::{Deserialize, Serialize};
 
 use super::params::AnnularParams;
+use crate::dual::{DualScalar, abs, hypot, lift3, signum, with_value};
 
 /// The rotor frame `R_R^B = [i_R j_R k_R]` of eq. (4): `k_R = k_B`, `i_R` along the edgewise
 /// (in-plane) part of the air velocity relative to the rotor, `j_R = k_R × i_R`. Where eq. (4)
 /// leaves it arbitrary (no edgewise flow; then H-force, rolling and pitching moments vanish)
 /// `i_R = i_B`.
 pub fn rotor_frame(air_velocity: Vector3<f64>) -> Matrix3<f64> {
-    let vh = air_velocity.x.hypot(air_velocity.y);
-    let i_r = if vh > 1e-12 {
-        Vector3::new(air_velocity.x / vh, air_velocity.y / vh, 0.0)
+    rotor_frame_generic(air_velocity)
+}
+
+/// [`rotor_frame`] over any [`DualScalar`]. Below an edgewise speed of 1e-12 m/s the frame is
+/// the constant `R = I` (see [`rotor_loads_generic`] for the loads there).
+pub fn rotor_frame_generic<T: DualScalar>(air_velocity: Vector3<T>) -> Matrix3<T> {
+    let vh = hypot(air_velocity.x, air_velocity.y);
+    let i_r = if vh.re() > EDGEWISE_EPSILON {
+        Vector3::new(air_velocity.x / vh, air_velocity.y / vh, T::zero())
     } else {
         Vector3::x()
     };
@@ -43,6 +50,9 @@ pub fn rotor_frame(air_velocity: Vector3<f64>) -> Matrix3<f64> {
     let j_r = k_r.cross(&i_r);
     Matrix3::from_columns(&[i_r, j_r, k_r])
 }
+
+/// Edgewise air speed (m/s) below which the rotor frame is `i_R = i_B`.
+const EDGEWISE_EPSILON: f64 = 1e-12;
 
 /// Climb ratio λ_c and advance ratio μ, eq. (34)–(35), of a rotor turning at `rotor_speed`
 /// (rad/s) in the air velocity `air_velocity` (relative to the rotor, body axes). A stopped
@@ -52,10 +62,19 @@ pub fn inflow_ratios(
     rotor_speed: f64,
     air_velocity: Vector3<f64>,
 ) -> (f64, f64) {
-    let tip = rotor_speed.abs() * p.prop_radius;
+    inflow_ratios_generic(p, rotor_speed, air_velocity)
+}
+
+/// [`inflow_ratios`] over any [`DualScalar`].
+pub fn inflow_ratios_generic<T: DualScalar>(
+    p: &AnnularParams,
+    rotor_speed: T,
+    air_velocity: Vector3<T>,
+) -> (T, T) {
+    let tip = abs(rotor_speed) * p.prop_radius;
     let vc = -air_velocity.z;
-    let vh = air_velocity.x.hypot(air_velocity.y);
-    let ratio = |v: f64| if v == 0.0 { 0.0 } else { v / tip };
+    let vh = hypot(air_velocity.x, air_velocity.y);
+    let ratio = |v: T| if v.re() == 0.0 { T::zero() } else { v / tip };
     (ratio(vc), ratio(vh))
 }
 
@@ -74,126 +93,168 @@ pub fn hover_torque_coefficient(p: &AnnularParams) -> f64 {
 /// the rotor speed `w = |Ω|` ≥ 0 (eq. (28)–(33) multiplied out, module docs). The first six
 /// fields are the `k` of eq. (55)–(60) (`k_τ` written `k_q` here).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RotorCoefficients {
+pub struct RotorCoefficients<T = f64> {
     /// `k_{T,0} = c_{PT,0} ½ρA R²`, eq. (55).
-    pub k_t0: f64,
+    pub k_t0: T,
     /// `k_{T,λc} = c_{PT,λc} ½ρA R V_c`, eq. (56).
-    pub k_t_lambda: f64,
+    pub k_t_lambda: T,
     /// `k_{T,λc²} = c_{PT,λc²} ½ρA V_c²`, eq. (58).
-    pub k_t_lambda2: f64,
+    pub k_t_lambda2: T,
     /// `k_{T,μ²} = c_{PT,μ²} ½ρA V_h²`, eq. (57).
-    pub k_t_mu2: f64,
+    pub k_t_mu2: T,
     /// `k_{τ,0} = c_{PQ,0} ½ρA R³`, eq. (59).
-    pub k_q0: f64,
+    pub k_q0: T,
     /// `k_{τ,λc} = c_{PQ,λc} ½ρA R² V_c`, eq. (60).
-    pub k_q_lambda: f64,
+    pub k_q_lambda: T,
     /// `c_{PQ,λc²} ½ρA R V_c²`.
-    pub k_q_lambda2: f64,
+    pub k_q_lambda2: T,
     /// `c_{PQ,μ²} ½ρA R V_h²`.
-    pub k_q_mu2: f64,
+    pub k_q_mu2: T,
     /// `c_{PH,μ} ½ρA R V_h`: `F_PH = k_h w`, eq. (29).
-    pub k_h: f64,
+    pub k_h: T,
     /// `c_{PR,μ} ½ρA R² V_h`: `M_PR = k_roll w sign(Ω)`, eq. (31).
-    pub k_roll: f64,
+    pub k_roll: T,
     /// `c_{PP,μ} ½ρA R² V_h`: the `w`-term of `M_PP`, eq. (32).
-    pub k_pitch: f64,
+    pub k_pitch: T,
     /// `c_{PP,λcμ} ½ρA R V_c V_h`: the constant term of `M_PP`, eq. (32).
-    pub k_pitch0: f64,
+    pub k_pitch0: T,
 }
 
-impl RotorCoefficients {
+impl<T: DualScalar> RotorCoefficients<T> {
     /// Thrust `F_PT(w)`, eq. (28), N, along `k_B`.
-    pub fn thrust(&self, w: f64) -> f64 {
-        let w = w.abs();
+    pub fn thrust(&self, w: T) -> T {
+        let w = abs(w);
         self.k_t0 * w * w + self.k_t_lambda * w + (self.k_t_lambda2 + self.k_t_mu2)
     }
 
     /// `dF_PT/dw`, N·s/rad (for `w > 0`).
-    pub fn thrust_slope(&self, w: f64) -> f64 {
-        2.0 * self.k_t0 * w + self.k_t_lambda * w.signum()
+    pub fn thrust_slope(&self, w: T) -> T {
+        self.k_t0 * 2.0 * w + self.k_t_lambda * signum(w)
     }
 
     /// Drag torque `Q(w) = |M_PQ|` of eq. (33), N·m: the aerodynamic torque *opposing* the
     /// rotation when positive (negative = windmilling, the air drives the rotor).
-    pub fn drag_torque(&self, w: f64) -> f64 {
-        let w = w.abs();
+    pub fn drag_torque(&self, w: T) -> T {
+        let w = abs(w);
         self.k_q0 * w * w + self.k_q_lambda * w + (self.k_q_lambda2 + self.k_q_mu2)
     }
 
     /// `dQ/dw`, N·m·s/rad (for `w > 0`).
-    pub fn drag_torque_slope(&self, w: f64) -> f64 {
-        2.0 * self.k_q0 * w + self.k_q_lambda * w.signum()
+    pub fn drag_torque_slope(&self, w: T) -> T {
+        self.k_q0 * 2.0 * w + self.k_q_lambda * signum(w)
     }
 
     /// H-force `F_PH(w)`, eq. (29), N, along `i_R` (downstream).
-    pub fn h_force(&self, w: f64) -> f64 {
-        self.k_h * w.abs()
+    pub fn h_force(&self, w: T) -> T {
+        self.k_h * abs(w)
     }
 
     /// Pitching moment `M_PP(w)`, eq. (32), N·m, about `j_R`.
-    pub fn pitching_moment(&self, w: f64) -> f64 {
-        self.k_pitch * w.abs() + self.k_pitch0
+    pub fn pitching_moment(&self, w: T) -> T {
+        self.k_pitch * abs(w) + self.k_pitch0
     }
 
     /// Magnitude of the rolling moment `|M_PR(w)|`, eq. (31), N·m; its sign along `i_R` is
     /// `sign(Ω)`.
-    pub fn rolling_moment(&self, w: f64) -> f64 {
-        self.k_roll * w.abs()
+    pub fn rolling_moment(&self, w: T) -> T {
+        self.k_roll * abs(w)
     }
 }
 
 /// The polynomial coefficients of the propeller model for a rotor whose air velocity
 /// (relative to the rotor, body axes) is `air_velocity`.
 pub fn rotor_coefficients(p: &AnnularParams, air_velocity: Vector3<f64>) -> RotorCoefficients {
+    rotor_coefficients_generic(p, air_velocity)
+}
+
+/// [`rotor_coefficients`] over any [`DualScalar`]: polynomial in `V_c` and the edgewise speed
+/// `V_h = |(v_x, v_y)|`, whose derivative at `V_h = 0` is taken as 0 (a cone point of `V_h`;
+/// the loads built from it are smooth there, see [`rotor_loads_generic`]).
+pub fn rotor_coefficients_generic<T: DualScalar>(
+    p: &AnnularParams,
+    air_velocity: Vector3<T>,
+) -> RotorCoefficients<T> {
     let c = &p.propeller;
     let r = p.prop_radius;
     let h = 0.5 * p.air_density * p.disk_area();
     let vc = -air_velocity.z;
-    let vh = air_velocity.x.hypot(air_velocity.y);
+    let vh = hypot(air_velocity.x, air_velocity.y);
+    let k = |a: f64| T::from(a);
     RotorCoefficients {
-        k_t0: c.thrust_0 * h * r * r,
-        k_t_lambda: c.thrust_lambda * h * r * vc,
-        k_t_lambda2: c.thrust_lambda2 * h * vc * vc,
-        k_t_mu2: c.thrust_mu2 * h * vh * vh,
-        k_q0: c.torque_0 * h * r * r * r,
-        k_q_lambda: c.torque_lambda * h * r * r * vc,
-        k_q_lambda2: c.torque_lambda2 * h * r * vc * vc,
-        k_q_mu2: c.torque_mu2 * h * r * vh * vh,
-        k_h: c.h_force_mu * h * r * vh,
-        k_roll: c.roll_mu * h * r * r * vh,
-        k_pitch: c.pitch_mu * h * r * r * vh,
-        k_pitch0: c.pitch_lambda_mu * h * r * vc * vh,
+        k_t0: k(c.thrust_0 * h * r * r),
+        k_t_lambda: k(c.thrust_lambda * h * r) * vc,
+        k_t_lambda2: k(c.thrust_lambda2 * h) * vc * vc,
+        k_t_mu2: k(c.thrust_mu2 * h) * vh * vh,
+        k_q0: k(c.torque_0 * h * r * r * r),
+        k_q_lambda: k(c.torque_lambda * h * r * r) * vc,
+        k_q_lambda2: k(c.torque_lambda2 * h * r) * vc * vc,
+        k_q_mu2: k(c.torque_mu2 * h * r) * vh * vh,
+        k_h: k(c.h_force_mu * h * r) * vh,
+        k_roll: k(c.roll_mu * h * r * r) * vh,
+        k_pitch: k(c.pitch_mu * h * r * r) * vh,
+        k_pitch0: k(c.pitch_lambda_mu * h * r) * vc * vh,
     }
 }
 
-/// Loads of one rotor.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct RotorLoads {
+/// Loads of one rotor, in f64 or any [`DualScalar`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound(
+    serialize = "T: nalgebra::Scalar + Serialize",
+    deserialize = "T: nalgebra::Scalar + Deserialize<'de>"
+))]
+pub struct RotorLoads<T = f64> {
     /// `F_PT`, eq. (28), N, along `k_B`.
-    pub thrust: f64,
+    pub thrust: T,
     /// `F_PH`, eq. (29), N, along `i_R` (downstream in the edgewise flow).
-    pub h_force: f64,
+    pub h_force: T,
     /// `F_PS ≡ 0`, eq. (30).
-    pub side_force: f64,
+    pub side_force: T,
     /// `M_PR`, eq. (31), N·m, about `i_R`.
-    pub rolling_moment: f64,
+    pub rolling_moment: T,
     /// `M_PP`, eq. (32), N·m, about `j_R`.
-    pub pitching_moment: f64,
+    pub pitching_moment: T,
     /// `M_PQ`, eq. (33), N·m, about `k_B`: the aerodynamic torque on the rotor, signed
     /// (`= −sign(Ω) · drag_torque`). It reaches the airframe through eq. (8).
-    pub rotor_torque: f64,
+    pub rotor_torque: T,
     /// Drag torque `Q = |M_PQ|` opposing the rotation (the motor's load in eq. (9)), N·m.
-    pub drag_torque: f64,
+    pub drag_torque: T,
     /// Climb ratio λ_c, eq. (34).
-    pub lambda_c: f64,
+    pub lambda_c: T,
     /// Advance ratio μ, eq. (35).
-    pub mu: f64,
+    pub mu: T,
     /// `F_P^B`, eq. (26), N, body frame.
-    pub force_body: Vector3<f64>,
+    pub force_body: Vector3<T>,
     /// `M_P^B`, eq. (27), N·m, body frame, about the hub.
-    pub hub_moment_body: Vector3<f64>,
+    pub hub_moment_body: Vector3<T>,
     /// `M_P^B + p_{P_i/B} × F_P^B`, N·m, body frame, about the centre of mass (eq. (8)).
-    pub moment_body: Vector3<f64>,
+    pub moment_body: Vector3<T>,
+}
+
+impl<T: DualScalar> RotorLoads<T> {
+    /// All loads zero (a rotor that does not exist).
+    fn zero() -> Self {
+        let z = T::zero();
+        Self {
+            thrust: z,
+            h_force: z,
+            side_force: z,
+            rolling_moment: z,
+            pitching_moment: z,
+            rotor_torque: z,
+            drag_torque: z,
+            lambda_c: z,
+            mu: z,
+            force_body: Vector3::zeros(),
+            hub_moment_body: Vector3::zeros(),
+            moment_body: Vector3::zeros(),
+        }
+    }
+}
+
+impl Default for RotorLoads {
+    fn default() -> Self {
+        Self::zero()
+    }
 }
 
 /// Loads of rotor `i` (0..4) turning at `rotor_speed` (rad/s, magnitude) when the air velocity
@@ -211,34 +272,60 @@ pub fn rotor_loads(
     air_velocity_body: Vector3<f64>,
     angular_velocity_body: Vector3<f64>,
 ) -> RotorLoads {
-    let (Some(&r), Some(&spin)) = (p.rotor_position.get(i), p.rotor_spin.get(i)) else {
-        return RotorLoads::default();
+    rotor_loads_generic(p, i, rotor_speed, air_velocity_body, angular_velocity_body)
+}
+
+/// [`rotor_loads`] over any [`DualScalar`] (Gill & D'Andrea 2020, eq. (26)–(35)). The body-frame
+/// force and moments are smooth in the air velocity (the factors `V_h` of eq. (29), (31), (32)
+/// and the direction `i_R = v_h/V_h` of eq. (4) combine into polynomials in `v_h`), but their
+/// split into magnitude and rotor frame is not at `V_h = 0`, where the frame is frozen
+/// ([`rotor_frame`]): there the in-plane dual parts are those of the combined polynomial
+/// ([`frozen_frame_slopes`]), so hover in still air has its exact Jacobian. In the rotor
+/// speed `|Ω|` is one-sided at `Ω = 0` (the derivative of `+Ω`). `λ_c`, `μ` are ±∞ for a
+/// stopped rotor in moving air.
+pub fn rotor_loads_generic<T: DualScalar>(
+    p: &AnnularParams,
+    i: usize,
+    rotor_speed: T,
+    air_velocity_body: Vector3<T>,
+    angular_velocity_body: Vector3<T>,
+) -> RotorLoads<T> {
+    let (Some(r), Some(&spin)) = (p.rotor_position.get(i), p.rotor_spin.get(i)) else {
+        return RotorLoads::zero();
     };
+    let r = lift3::<T>(r);
     let v = if p.exact_rotor_inflow {
         air_velocity_body - angular_velocity_body.cross(&r)
     } else {
         air_velocity_body
     };
-    let k = rotor_coefficients(p, v);
-    let w = rotor_speed.abs();
+    let k = rotor_coefficients_generic(p, v);
+    let w = abs(rotor_speed);
     // sign(Ω_i), with the rotor's spin for a stopped rotor (module docs).
-    let dir = if rotor_speed < 0.0 { -spin } else { spin };
-    let (lambda_c, mu) = inflow_ratios(p, rotor_speed, v);
+    let dir = if rotor_speed.re() < 0.0 { -spin } else { spin };
+    let (lambda_c, mu) = inflow_ratios_generic(p, rotor_speed, v);
 
     let thrust = k.thrust(w); // (28)
     let h_force = k.h_force(w); // (29)
-    let rolling_moment = dir * k.rolling_moment(w); // (31)
+    let rolling_moment = k.rolling_moment(w) * dir; // (31)
     let pitching_moment = k.pitching_moment(w); // (32)
     let drag_torque = k.drag_torque(w);
-    let rotor_torque = -dir * drag_torque; // (33): sign(−Ω)
+    let rotor_torque = drag_torque * -dir; // (33): sign(−Ω)
 
-    let rr = rotor_frame(v);
-    let force_body = rr * Vector3::new(h_force, 0.0, thrust); // (26), F_PS = 0 (30)
-    let hub_moment_body = rr * Vector3::new(rolling_moment, pitching_moment, rotor_torque); // (27)
+    let rr = rotor_frame_generic(v);
+    let mut force_body = rr * Vector3::new(h_force, T::zero(), thrust); // (26), F_PS = 0 (30)
+    let mut hub_moment_body = rr * Vector3::new(rolling_moment, pitching_moment, rotor_torque); // (27)
+    if T::NDERIV > 0 && hypot(v.x, v.y).re() <= EDGEWISE_EPSILON {
+        let (f, m) = frozen_frame_slopes(p, w, dir, v);
+        for a in 0..2 {
+            force_body[a] = with_value(force_body[a].re(), f[a]);
+            hub_moment_body[a] = with_value(hub_moment_body[a].re(), m[a]);
+        }
+    }
     RotorLoads {
         thrust,
         h_force,
-        side_force: 0.0,
+        side_force: T::zero(),
         rolling_moment,
         pitching_moment,
         rotor_torque,
@@ -249,6 +336,29 @@ pub fn rotor_loads(
         hub_moment_body,
         moment_body: hub_moment_body + r.cross(&force_body),
     }
+}
+
+/// The in-plane (x, y) body components of the H-force and of the rolling and pitching moments
+/// in the smooth form that holds for any edgewise flow `v_h`: with `k_h = c_h V_h`,
+/// `F_PH i_R = c_h w v_h`, `M_PR i_R = s c_roll w v_h`, `M_PP j_R = (c_pitch w + c_pitch0
+/// V_c) k_B × v_h` (eq. (29), (31), (32), (4)). Used only for their derivatives at `V_h ≈ 0`.
+fn frozen_frame_slopes<T: DualScalar>(
+    p: &AnnularParams,
+    w: T,
+    dir: f64,
+    v: Vector3<T>,
+) -> ([T; 2], [T; 2]) {
+    let c = &p.propeller;
+    let r = p.prop_radius;
+    let h = 0.5 * p.air_density * p.disk_area();
+    let vc = -v.z;
+    let h_force = w * (c.h_force_mu * h * r);
+    let roll = w * (c.roll_mu * h * r * r) * dir;
+    let pitch = w * (c.pitch_mu * h * r * r) + vc * (c.pitch_lambda_mu * h * r);
+    (
+        [h_force * v.x, h_force * v.y],
+        [roll * v.x - pitch * v.y, roll * v.y + pitch * v.x],
+    )
 }
 
 /// Sum of the four rotors' loads: `(Σ F_P^B, Σ [M_P^B + p_{P_i/B} × F_P^B])`, body frame,

@@ -12,6 +12,7 @@ use serde::{Deserialize, Serialize};
 
 use super::noise::WingCoefficientNoise;
 use super::params::{AnnularParams, WingFit};
+use crate::dual::{DualScalar, acos, clamp, norm, sin, with_value};
 
 /// Below this airspeed (m/s) the air frame is undefined in practice: [`wing_loads`] returns
 /// zero loads and α = 0.
@@ -26,10 +27,10 @@ pub const AIRSPEED_EPSILON: f64 = 1e-3;
 /// Lift, drag and pitching-moment coefficients `C_WL`, `C_WD`, `C_WP` (reference area S,
 /// reference length c).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WingCoefficients {
-    pub lift: f64,
-    pub drag: f64,
-    pub moment: f64,
+pub struct WingCoefficients<T = f64> {
+    pub lift: T,
+    pub drag: T,
+    pub moment: T,
 }
 
 /// Wraps α into (−π, π].
@@ -39,18 +40,19 @@ fn wrap(alpha: f64) -> f64 {
     if a > PI { a - TAU } else { a }
 }
 
-/// Eq. (19) on `[0, π]`.
-fn lift_half(f: &WingFit, a: f64) -> f64 {
-    if a <= f.alpha_l0 {
-        f.cl_slope_0 * a
-    } else if a <= f.alpha_l1 {
-        f.cl_slope_1 * a + f.cl_offset_1
-    } else if a <= PI - f.alpha_l1 {
-        f.cl_slope_2 * a + f.cl_offset_2
-    } else if a <= PI - f.alpha_l0 {
-        -(f.cl_slope_1 * (PI - a) + f.cl_offset_1)
+/// Eq. (19) on `[0, π]` (generic: the slope of the piece the real part is in).
+fn lift_half<T: DualScalar>(f: &WingFit, a: T) -> T {
+    let ar = a.re();
+    if ar <= f.alpha_l0 {
+        a * f.cl_slope_0
+    } else if ar <= f.alpha_l1 {
+        a * f.cl_slope_1 + f.cl_offset_1
+    } else if ar <= PI - f.alpha_l1 {
+        a * f.cl_slope_2 + f.cl_offset_2
+    } else if ar <= PI - f.alpha_l0 {
+        -((-a + PI) * f.cl_slope_1 + f.cl_offset_1)
     } else {
-        -f.cl_slope_0 * (PI - a)
+        (-a + PI) * -f.cl_slope_0
     }
 }
 
@@ -69,16 +71,17 @@ fn lift_half_slope(f: &WingFit, a: f64) -> f64 {
     }
 }
 
-/// Eq. (20) on `[0, π]`.
-fn drag_half(f: &WingFit, a: f64) -> f64 {
-    if a <= f.alpha_d0 {
-        f.cd_slope_0 * a + f.cd_offset_0
-    } else if a <= FRAC_PI_2 {
-        f.cd_slope_1 * a + f.cd_offset_1
-    } else if a <= PI - f.alpha_d0 {
-        f.cd_slope_1 * (PI - a) + f.cd_offset_1
+/// Eq. (20) on `[0, π]` (generic: the slope of the piece the real part is in).
+fn drag_half<T: DualScalar>(f: &WingFit, a: T) -> T {
+    let ar = a.re();
+    if ar <= f.alpha_d0 {
+        a * f.cd_slope_0 + f.cd_offset_0
+    } else if ar <= FRAC_PI_2 {
+        a * f.cd_slope_1 + f.cd_offset_1
+    } else if ar <= PI - f.alpha_d0 {
+        (-a + PI) * f.cd_slope_1 + f.cd_offset_1
     } else {
-        f.cd_slope_0 * (PI - a) + f.cd_offset_0
+        (-a + PI) * f.cd_slope_0 + f.cd_offset_0
     }
 }
 
@@ -104,8 +107,15 @@ fn drag_half_slope(f: &WingFit, a: f64) -> f64 {
 /// defined and continuous for every real α (a Newton solver on eq. (42) may step to α < 0).
 /// Eq. (19)–(20) also mirror about π/2: `C_L(π − α) = −C_L(α)`, `C_D(π − α) = C_D(α)`.
 pub fn coefficients(fit: &WingFit, alpha: f64) -> WingCoefficients {
-    let a = wrap(alpha);
-    let (lift, drag) = if a < 0.0 {
+    coefficients_generic(fit, alpha)
+}
+
+/// [`coefficients`] over any [`DualScalar`]: the fits are piecewise linear, so the dual part
+/// is the slope of the piece the real part lies in (at a knot the piece of smaller |α| for
+/// α > 0, as [`coefficient_slopes`]); the moment `c_{p,α} sin α` is smooth.
+pub fn coefficients_generic<T: DualScalar>(fit: &WingFit, alpha: T) -> WingCoefficients<T> {
+    let a = with_value(wrap(alpha.re()), alpha);
+    let (lift, drag) = if a.re() < 0.0 {
         (-lift_half(fit, -a), drag_half(fit, -a))
     } else {
         (lift_half(fit, a), drag_half(fit, a))
@@ -113,7 +123,7 @@ pub fn coefficients(fit: &WingFit, alpha: f64) -> WingCoefficients {
     WingCoefficients {
         lift,
         drag,
-        moment: fit.cp_amplitude * alpha.sin(),
+        moment: sin(alpha) * fit.cp_amplitude,
     }
 }
 
@@ -139,15 +149,22 @@ pub fn coefficient_slopes(fit: &WingFit, alpha: f64) -> WingCoefficients {
 /// the body `v_{A/B}^B`: α = 0 when the air comes head-on along `−k_B` (the vehicle flying
 /// along its thrust axis), π/2 in pure edgewise flow. Returns 0 below [`AIRSPEED_EPSILON`].
 pub fn angle_of_attack(air_velocity_body: Vector3<f64>) -> f64 {
-    let v = air_velocity_body.norm();
-    if v.is_nan() {
-        return f64::NAN;
+    angle_of_attack_generic(air_velocity_body)
+}
+
+/// [`angle_of_attack`] over any [`DualScalar`]. In purely axial flow (α = 0 or π, where α
+/// behaves as the cone `V_h/V∞` and has no derivative) and below [`AIRSPEED_EPSILON`] the dual
+/// part is 0.
+pub fn angle_of_attack_generic<T: DualScalar>(air_velocity_body: Vector3<T>) -> T {
+    let v = norm(&air_velocity_body);
+    if v.re().is_nan() {
+        return T::from(f64::NAN);
     }
-    if v < AIRSPEED_EPSILON {
-        return 0.0;
+    if v.re() < AIRSPEED_EPSILON {
+        return T::zero();
     }
     // Clamp: rounding can push the ratio a hair outside [−1, 1].
-    (-air_velocity_body.z / v).clamp(-1.0, 1.0).acos()
+    acos(clamp(-air_velocity_body.z / v, -1.0, 1.0))
 }
 
 /// The air frame `R_A^B = [i_A j_A k_A]` of eq. (2): `i_A = n(v_{A/B}^B)`,
@@ -159,39 +176,80 @@ pub fn angle_of_attack(air_velocity_body: Vector3<f64>) -> f64 {
 /// `j_A = j_B` in purely axial flow (α = 0 or π, where `k_B × i_A` vanishes and the mean lift
 /// and moment are zero anyway).
 pub fn air_frame(air_velocity_body: Vector3<f64>) -> Matrix3<f64> {
-    let v = air_velocity_body.norm();
-    let i_a = if v < AIRSPEED_EPSILON || v.is_nan() {
+    air_frame_generic(air_velocity_body)
+}
+
+/// [`air_frame`] over any [`DualScalar`]; the chosen frames of the degenerate cases are
+/// constants.
+pub fn air_frame_generic<T: DualScalar>(air_velocity_body: Vector3<T>) -> Matrix3<T> {
+    let v = norm(&air_velocity_body);
+    let i_a = if v.re() < AIRSPEED_EPSILON || v.re().is_nan() {
         Vector3::x()
     } else {
         air_velocity_body / v
     };
     // k_B × i_A = (−i_y, i_x, 0), of norm sin α.
-    let cross = Vector3::new(-i_a.y, i_a.x, 0.0);
-    let s = cross.norm();
-    let j_a = if s > 1e-12 { cross / s } else { Vector3::y() };
+    let cross = Vector3::new(-i_a.y, i_a.x, T::zero());
+    let s = norm(&cross);
+    let j_a = if s.re() > 1e-12 {
+        cross / s
+    } else {
+        Vector3::y()
+    };
     let k_a = i_a.cross(&j_a);
     Matrix3::from_columns(&[i_a, j_a, k_a])
 }
 
-/// Aerodynamic loads of the wing (and fuselage) at one instant.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
-pub struct WingLoads {
+/// Aerodynamic loads of the wing (and fuselage) at one instant, in f64 or any [`DualScalar`].
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(bound(
+    serialize = "T: nalgebra::Scalar + Serialize",
+    deserialize = "T: nalgebra::Scalar + Deserialize<'de>"
+))]
+pub struct WingLoads<T = f64> {
     /// `F_W^B` eq. (11), N, body frame.
-    pub force_body: Vector3<f64>,
+    pub force_body: Vector3<T>,
     /// `M_W^B` eq. (12), N·m, body frame, about the centre of mass (quarter chord).
-    pub moment_body: Vector3<f64>,
+    pub moment_body: Vector3<T>,
     /// α eq. (16), rad, in [0, π].
-    pub angle_of_attack: f64,
+    pub angle_of_attack: T,
     /// V∞ = |v_{A/B}|, m/s.
-    pub airspeed: f64,
+    pub airspeed: T,
     /// `F_WL` eq. (13), N (along `k_A`).
-    pub lift: f64,
+    pub lift: T,
     /// `F_WD` eq. (14), N (along `i_A`).
-    pub drag: f64,
+    pub drag: T,
     /// `M_WP` eq. (15), N·m (about `j_A`).
-    pub pitching_moment: f64,
+    pub pitching_moment: T,
     /// The coefficients used, noise included (eq. (17)).
-    pub coefficients: WingCoefficients,
+    pub coefficients: WingCoefficients<T>,
+}
+
+impl<T: DualScalar> WingLoads<T> {
+    /// No loads, α = 0 (below [`AIRSPEED_EPSILON`]).
+    fn zero() -> Self {
+        let z = T::zero();
+        Self {
+            force_body: Vector3::zeros(),
+            moment_body: Vector3::zeros(),
+            angle_of_attack: z,
+            airspeed: z,
+            lift: z,
+            drag: z,
+            pitching_moment: z,
+            coefficients: WingCoefficients {
+                lift: z,
+                drag: z,
+                moment: z,
+            },
+        }
+    }
+}
+
+impl Default for WingLoads {
+    fn default() -> Self {
+        Self::zero()
+    }
 }
 
 /// Wing loads eq. (11)–(15) for the air velocity **relative to the body**,
@@ -206,28 +264,41 @@ pub fn wing_loads(
     air_velocity_body: Vector3<f64>,
     noise: &WingCoefficientNoise,
 ) -> WingLoads {
-    let v = air_velocity_body.norm();
-    if v < AIRSPEED_EPSILON {
-        return WingLoads::default();
+    wing_loads_generic(p, air_velocity_body, noise)
+}
+
+/// [`wing_loads`] over any [`DualScalar`] (Gill & D'Andrea 2020, eq. (11)–(22)), the noise held
+/// (a sampled state, constant between samples). Exact away from the fits' knots and from axial
+/// flow; at a knot the slope of the piece taken ([`coefficients_generic`]); in purely axial
+/// flow the drag `∝ |α|` has no derivative and the dual part of α is 0
+/// ([`angle_of_attack_generic`]); below [`AIRSPEED_EPSILON`] the zero loads are constant.
+pub fn wing_loads_generic<T: DualScalar>(
+    p: &AnnularParams,
+    air_velocity_body: Vector3<T>,
+    noise: &WingCoefficientNoise,
+) -> WingLoads<T> {
+    let v = norm(&air_velocity_body);
+    if v.re() < AIRSPEED_EPSILON {
+        return WingLoads::zero();
     }
-    let alpha = angle_of_attack(air_velocity_body);
-    let mean = coefficients(&p.wing, alpha);
+    let alpha = angle_of_attack_generic(air_velocity_body);
+    let mean = coefficients_generic(&p.wing, alpha);
     // Eq. (17): C(α, t) = C̄(α) + η(t).
     let c = WingCoefficients {
         lift: mean.lift + noise.lift,
         drag: mean.drag + noise.drag,
         moment: mean.moment + noise.moment,
     };
-    let qs = 0.5 * p.air_density * v * v * p.wing_area;
+    let qs = T::from(0.5 * p.air_density) * v * v * p.wing_area;
     let lift = c.lift * qs; // (13)
     let drag = c.drag * qs; // (14)
     let pitching_moment = c.moment * qs * p.chord; // (15)
-    let r = air_frame(air_velocity_body);
+    let r = air_frame_generic(air_velocity_body);
     WingLoads {
         // (11): R_A^B (F_WD, 0, F_WL).
-        force_body: r * Vector3::new(drag, 0.0, lift),
+        force_body: r * Vector3::new(drag, T::zero(), lift),
         // (12): R_A^B (0, M_WP, 0).
-        moment_body: r * Vector3::new(0.0, pitching_moment, 0.0),
+        moment_body: r * Vector3::new(T::zero(), pitching_moment, T::zero()),
         angle_of_attack: alpha,
         airspeed: v,
         lift,
