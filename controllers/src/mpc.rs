@@ -234,37 +234,41 @@ pub fn preview_from_trajectory(
     Ok(r0)
 }
 
-/// Which solver produced the command.
+/// Which solver produced the command. The discriminants are the `qp_path` output of the `mpc`
+/// FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum QpPath {
     /// The unconstrained optimum (Riccati) satisfied every bound: the exact QP solution.
-    Unconstrained,
+    Unconstrained = 0,
     /// clarabel (a bound was active, or [`SolveStrategy::ClarabelAlways`]).
-    Clarabel,
+    Clarabel = 1,
     /// No QP was set up (invalid state or preview).
-    Skipped,
+    Skipped = 2,
 }
 
 /// Outcome of a step. Every status other than `Solved`/`AlmostSolved` means the command is the
 /// fallback `u_d,0` clamped to the bounds (or the previous command if `u_d,0` is unusable).
+/// The discriminants are the `solver_status` output of the `mpc` FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum SolverStatus {
     /// Optimal (Riccati, or clarabel `Solved`).
-    Solved,
+    Solved = 0,
     /// clarabel `AlmostSolved` (reduced tolerances); used.
-    AlmostSolved,
+    AlmostSolved = 1,
     /// clarabel hit the iteration limit.
-    MaxIterations,
+    MaxIterations = 2,
     /// clarabel hit the time limit.
-    TimeLimit,
+    TimeLimit = 3,
     /// clarabel failed (numerical error, insufficient progress, setup or update error).
-    SolverFailed,
+    SolverFailed = 4,
     /// The solution came out non-finite.
-    NonFiniteSolution,
+    NonFiniteSolution = 5,
     /// The state is not finite.
-    NonFiniteState,
+    NonFiniteState = 6,
     /// The preview is shorter than N or not finite, or the wind is not finite.
-    InvalidPreview,
+    InvalidPreview = 7,
 }
 
 impl SolverStatus {
@@ -273,7 +277,7 @@ impl SolverStatus {
         matches!(self, SolverStatus::Solved | SolverStatus::AlmostSolved)
     }
 
-    /// FMU output code: 0 solved, 1 almost solved, 2.. fallbacks in declaration order.
+    /// FMU output code: the discriminant (0 solved, 1 almost solved, 2.. fallbacks).
     pub fn code(self) -> i32 {
         self as i32
     }

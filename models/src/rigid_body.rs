@@ -158,7 +158,7 @@ impl Default for RigidBodyState {
 ///
 /// Generic: the dual part is that of `q/|q|` (the identity branch is a constant).
 #[inline]
-pub(crate) fn normalized_quaternion<T: DualScalar>(w: T, x: T, y: T, z: T) -> UnitQuaternion<T> {
+pub fn normalized_quaternion<T: DualScalar>(w: T, x: T, y: T, z: T) -> UnitQuaternion<T> {
     let q = Quaternion::new(w, x, y, z);
     let n = q.norm();
     if n.re() > 0.0 && n.re().is_finite() {

@@ -92,6 +92,19 @@ pub enum AnnularError {
     Model(String),
 }
 
+/// What a sampled annular-wing block reports about its last sample: the Integer `status` output
+/// of the attitude, inner-allocation, motor and wind-observer units.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
+#[repr(i32)]
+pub enum SampleStatus {
+    /// The block produced its outputs.
+    #[default]
+    Ok = 0,
+    /// The block returned an error (an input so large that the law overflows, a non-finite
+    /// input): the outputs of the previous sample are held.
+    Failed = 1,
+}
+
 pub(crate) fn non_finite(name: &'static str, value: impl std::fmt::Debug) -> AnnularError {
     AnnularError::NonFinite {
         name,

@@ -40,6 +40,10 @@ pub enum OuterLoopStatus {
     OutOfReach = 1,
     /// The reference force is out of reach: reference attitude and rates held.
     ReferenceOutOfReach = 2,
+    /// Any other failure (an input so large that (36) overflows): [`OuterLoop::step`] returns
+    /// an error, so this is never in an [`OuterLoopOutput`]; the `annular_position_control` unit
+    /// reports it for a failed sample, everything held.
+    Failed = 3,
 }
 
 /// Inputs of one sample.

@@ -146,19 +146,21 @@ impl Memory {
     }
 }
 
-/// Which case of Algorithm 1 produced the reference.
+/// Which case of Algorithm 1 produced the reference. The discriminants are the `branch` output
+/// of the `flatness` FMU.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum Branch {
     /// Coordinated flight, (16)–(30) (lines 17–19).
-    Regular,
+    Regular = 0,
     /// `‖v_a‖ < v_min`: aerodynamics neglected, (35)–(39) (lines 5–8).
-    LowAirspeed,
+    LowAirspeed = 1,
     /// `γ ∈ Γ`: `y_b` from (36), N and h from (41) (lines 12–15).
-    GammaSingular,
+    GammaSingular = 2,
     /// Between the singular branches and the regular one (`v_min ≤ ‖v_a‖ < v_min + v_blend`
     /// or γ within `gamma_blend` of Γ): `y_b ∥ u × (v̇ − g)` with `u` moving from `z_b^fix`
     /// to `r v_a`, N and h from (41) for that moving `u` (module documentation, *Where the branches meet*).
-    Blend,
+    Blend = 3,
 }
 
 /// Reference state and input at one instant.

@@ -74,6 +74,7 @@ use super::attitude::{AttitudeLoop, attitude_from_thrust_axis, pitch_of, tailsit
 
 /// The phase of the flight, as the `phase` output numbers it.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[repr(i32)]
 pub enum Phase {
     /// Hover before the forward transition.
     Hover = 0,

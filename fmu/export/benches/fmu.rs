@@ -1,6 +1,8 @@
 //! `cargo bench --bench fmu`: one Co-Simulation step of each packaged unit, through the shared
 //! library as an importer calls it (run `cargo xtask fmus` first).
-//! Target: `fmu/dynamics_do_step` ≤ 2 µs median for a 1 ms `fmi2DoStep`.
+//! Targets: `fmu/dynamics_do_step` ≤ 2 µs median for a 1 ms `fmi2DoStep`;
+//! `fmu/dynamics_directional_derivative` ≤ 2 µs median for one `fmi2GetDirectionalDerivative`
+//! of `tailsitter_dynamics` (all 13 state derivatives, one seed over the 13 states).
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use fmi::fmi2::import::Fmi2Import;
@@ -43,7 +45,49 @@ fn bench_do_step(c: &mut Criterion, id: &str, bench: &str, inputs: &[(&str, f64)
     });
 }
 
+/// One directional derivative of every state derivative along one seed over all states, in
+/// Model Exchange at a tumbling, thrusting state.
+fn bench_directional_derivative(c: &mut Criterion) {
+    use fmi::fmi2::instance::ModelExchange;
+    let imp = fmu("tailsitter_dynamics");
+    let mut inst = imp.instantiate_me("bench", false, false).unwrap();
+    let md = imp.model_description();
+    let states: Vec<u32> = ["position", "velocity", "attitude", "angular_velocity"]
+        .iter()
+        .flat_map(|base| {
+            let n = if *base == "attitude" { 4 } else { 3 };
+            (1..=n).map(move |i| format!("{base}[{i}]"))
+        })
+        .map(|name| vr(&imp, &name))
+        .collect();
+    let derivatives: Vec<u32> = md
+        .model_variables
+        .variables
+        .iter()
+        .filter(|v| v.name.starts_with("der("))
+        .map(|v| v.value_reference)
+        .collect();
+    assert_eq!((states.len(), derivatives.len()), (13, 13));
+    inst.set_real(
+        &[vr(&imp, "thrust"), vr(&imp, "angular_velocity[3]")],
+        &[24.0, 0.3],
+    )
+    .unwrap();
+    FmiInstance::enter_initialization_mode(&mut inst, None, 0.0, None).unwrap();
+    Common::exit_initialization_mode(&mut inst).unwrap();
+    inst.enter_continuous_time_mode().unwrap();
+    let seed: Vec<f64> = (0..13).map(|i| 0.1 * (i as f64 + 1.0)).collect();
+    let mut out = vec![0.0; 13];
+    c.bench_function("fmu/dynamics_directional_derivative", |b| {
+        b.iter(|| {
+            inst.get_directional_derivative(&derivatives, &states, &seed, &mut out)
+                .unwrap();
+        })
+    });
+}
+
 fn benches(c: &mut Criterion) {
+    bench_directional_derivative(c);
     // A tumbling body with thrust and torque (not a trivial fixed point).
     bench_do_step(
         c,

@@ -524,16 +524,29 @@ pub unsafe fn de_serialize_fmu_state<U: Exported>(
     }
 }
 
-/// Not provided (`providesDirectionalDerivative="false"`).
+/// `dvUnknown = J·dvKnown` (FMI 2.0 §2.1.9), exact, where the unit provides it
+/// ([`Unit::DIRECTIONAL_DERIVATIVES`](crate::Unit::DIRECTIONAL_DERIVATIVES)).
 ///
 /// # Safety
-/// `c` from `instantiate::<U>`.
-pub unsafe fn get_directional_derivative<U: Exported>(c: Component) -> Status {
+/// `c` from `instantiate::<U>`; arrays of lengths `nu`, `nk`, `nk`, `nu`.
+pub unsafe fn get_directional_derivative<U: Exported>(
+    c: Component,
+    unknowns: *const ValueReference,
+    nu: usize,
+    knowns: *const ValueReference,
+    nk: usize,
+    seed: *const Real,
+    out: *mut Real,
+) -> Status {
     unsafe {
-        with::<U>(c, "fmi2GetDirectionalDerivative", allowed::ANY, |_| {
-            Err(Error::new(
-                "not supported (providesDirectionalDerivative = false)",
-            ))
+        with::<U>(c, "fmi2GetDirectionalDerivative", allowed::GET, |inst| {
+            inst.directional_derivative(
+                slice(unknowns, nu)?,
+                slice(knowns, nk)?,
+                slice(seed, nk)?,
+                slice_mut(out, nu)?,
+            )
+            .map(ok)
         })
     }
 }
@@ -1060,14 +1073,14 @@ macro_rules! __fmi2_functions {
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
                 c: Component,
-                _u: *const ValueReference,
-                _nu: usize,
-                _k: *const ValueReference,
-                _nk: usize,
-                _dk: *const Real,
-                _du: *mut Real,
+                u: *const ValueReference,
+                nu: usize,
+                k: *const ValueReference,
+                nk: usize,
+                dk: *const Real,
+                du: *mut Real,
             ) -> Status {
-                unsafe { a::get_directional_derivative::<U>(c) }
+                unsafe { a::get_directional_derivative::<U>(c, u, nu, k, nk, dk, du) }
             }
             #[unsafe(no_mangle)]
             pub unsafe extern "C" fn fmi2EnterEventMode(c: Component) -> Status {

@@ -24,8 +24,8 @@ const MAX_VR: Vr = 65_535;
 pub struct Description {
     pub info: ModelInfo,
     pub guid: String,
-    /// (type, value reference) → index into `info.variables`.
-    lookup: HashMap<(VarType, Vr), usize>,
+    /// Value reference → index into `info.variables` (unique across types).
+    by_vr: HashMap<Vr, usize>,
     /// The same per type as a dense table indexed by value reference (`NONE` where there is no
     /// variable): the get/set path of a unit with hundreds of connectors (the MPC preview) is a
     /// few array reads per value, not a hash per value.
@@ -83,19 +83,20 @@ impl Description {
             ));
         }
         let mut lookup = HashMap::new();
+        let mut vrs = HashMap::new();
         let mut names = HashSet::new();
         for (i, v) in info.variables.iter().enumerate() {
             if !names.insert(v.name.clone()) {
                 return Err(format!("duplicate variable name '{}'", v.name));
             }
-            if lookup.insert((var_type(v), v.vr), i).is_some() {
+            // Unique across types too: a dependency list names a value reference alone.
+            if let Some(other) = vrs.insert(v.vr, i) {
                 return Err(format!(
-                    "duplicate {} value reference {} ('{}')",
-                    v.type_name(),
-                    v.vr,
-                    v.name
+                    "value reference {} of '{}' is also that of '{}'",
+                    v.vr, v.name, info.variables[other].name
                 ));
             }
+            lookup.insert((var_type(v), v.vr), i);
             if v.vr > MAX_VR {
                 return Err(format!(
                     "'{}': value reference {} above {MAX_VR} (the lookup tables are dense)",
@@ -144,12 +145,8 @@ impl Description {
                 }
                 (Some(deps), _) => {
                     for d in deps {
-                        let ok = real(*d).is_some_and(|dv| {
-                            dv.causality == Causality::Input || state_set.contains(d)
-                        }) || lookup.iter().any(|((t, vr), &i)| {
-                            *vr == *d
-                                && *t != VarType::Real
-                                && info.variables[i].causality == Causality::Input
+                        let ok = vrs.get(d).is_some_and(|&i| {
+                            info.variables[i].causality == Causality::Input || state_set.contains(d)
                         });
                         if !ok {
                             return Err(format!(
@@ -190,7 +187,7 @@ impl Description {
         let mut d = Description {
             info,
             guid,
-            lookup,
+            by_vr: vrs,
             dense,
             states,
             derivatives,
@@ -217,13 +214,10 @@ impl Description {
         &self.xml
     }
 
-    /// 1-based index of a variable in `<ModelVariables>`.
-    fn index_of_real(&self, vr: Vr) -> usize {
-        self.lookup
-            .get(&(VarType::Real, vr))
-            .or_else(|| self.lookup.iter().find(|(k, _)| k.1 == vr).map(|(_, i)| i))
-            .map(|i| i + 1)
-            .unwrap_or(0)
+    /// 1-based index of a variable in `<ModelVariables>` (value references are unique across
+    /// types, checked in [`Description::build`]).
+    fn index_of(&self, vr: Vr) -> usize {
+        self.by_vr.get(&vr).map_or(0, |i| i + 1)
     }
 
     fn render_xml(&self) -> Result<String, String> {
@@ -261,7 +255,7 @@ impl Description {
 
         let deps = |list: &Option<Vec<Vr>>| -> Option<String> {
             list.as_ref().map(|l| {
-                let mut idx: Vec<usize> = l.iter().map(|vr| self.index_of_real(*vr)).collect();
+                let mut idx: Vec<usize> = l.iter().map(|vr| self.index_of(*vr)).collect();
                 idx.sort_unstable();
                 idx.dedup();
                 idx.iter()
@@ -286,7 +280,7 @@ impl Description {
             .map(|vr| {
                 let v = self.variable(VarType::Real, *vr).expect("derivative");
                 XUnknown {
-                    index: self.index_of_real(*vr),
+                    index: self.index_of(*vr),
                     dependencies: deps(&v.depends_on),
                 }
             })
@@ -339,7 +333,7 @@ impl Description {
                 can_not_use_memory_management_functions: true,
                 can_get_and_set_fmu_state: true,
                 can_serialize_fmu_state: true,
-                provides_directional_derivative: false,
+                provides_directional_derivative: info.directional_derivatives,
             },
             co_simulation: XCoSimulation {
                 model_identifier: info.model_identifier.to_string(),
@@ -352,7 +346,7 @@ impl Description {
                 can_not_use_memory_management_functions: true,
                 can_get_and_set_fmu_state: true,
                 can_serialize_fmu_state: true,
-                provides_directional_derivative: false,
+                provides_directional_derivative: info.directional_derivatives,
             },
             unit_definitions,
             log_categories: XLogCategories {
@@ -442,7 +436,7 @@ impl Description {
                     min: min.map(num),
                     max: max.map(num),
                     nominal: nominal.map(num),
-                    derivative: derivative_of.map(|s| self.index_of_real(s)),
+                    derivative: derivative_of.map(|s| self.index_of(s)),
                 })
             }
             Kind::Integer { start, min, max } => {

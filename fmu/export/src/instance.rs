@@ -146,7 +146,7 @@ pub struct Instance<U: Unit> {
     pub log: Log,
     pub mode: Mode,
     pub values: Values,
-    unit: Option<U>,
+    pub(crate) unit: Option<U>,
     /// A parameter changed since the unit was built.
     rebuild: bool,
     /// Inputs, states or time changed since the last evaluation.
@@ -159,6 +159,8 @@ pub struct Instance<U: Unit> {
     k: [Vec<f64>; 4],
     /// Keeps the strings returned by `fmi2GetString` alive until the next call.
     pub(crate) string_out: Vec<std::ffi::CString>,
+    /// The Reals as dual numbers for a directional derivative (no allocation per call).
+    pub(crate) dual_scratch: Vec<crate::derivatives::Dual64>,
 }
 
 impl<U: Unit> Instance<U> {
@@ -184,6 +186,7 @@ impl<U: Unit> Instance<U> {
             x0: vec![0.0; n],
             k: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             string_out: Vec::new(),
+            dual_scratch: Vec::new(),
         }
     }
 

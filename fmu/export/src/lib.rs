@@ -11,7 +11,11 @@
 //! its values; the only process-wide state is the panic hook that keeps caught panics off the
 //! host's stderr ([`api`]).
 
+extern crate self as fmu_export;
+
 pub mod api;
+pub mod declare;
+pub mod derivatives;
 pub mod description;
 pub mod ffi;
 pub mod guard;
@@ -23,11 +27,13 @@ pub mod resources;
 pub mod state;
 pub mod values;
 
+pub use derivatives::{DualValues, Store};
 pub use description::{Description, VarType};
+pub use fmu_export_macros::variables;
 pub use instance::Instance;
 pub use log::Log;
-pub use model::{DefaultExperiment, ModelInfo, Vr, boolean, integer, real, string};
-pub use values::Values;
+pub use model::{DefaultExperiment, ModelInfo, Vr};
+pub use values::{Place, Values};
 
 use serde::{Serialize, de::DeserializeOwned};
 use std::borrow::Cow;
@@ -119,6 +125,19 @@ pub trait Unit: Sized + Clone + Send + Serialize + DeserializeOwned + 'static {
         _log: &Log,
     ) -> Result<(), Error> {
         Ok(())
+    }
+
+    /// Whether the unit provides exact directional derivatives through
+    /// [`Unit::evaluate_dual`] (`providesDirectionalDerivative` in the model description).
+    const DIRECTIONAL_DERIVATIVES: bool = false;
+
+    /// The continuous part of [`Unit::evaluate`] (outputs and state derivatives from inputs and
+    /// states) run on dual numbers, for exact directional derivatives
+    /// ([`derivatives`]). A unit that provides them writes that part once, generic over
+    /// [`Store`], calls it from both, and sets [`Unit::DIRECTIONAL_DERIVATIVES`]. It must not
+    /// change the unit (`&self`): a derivative is a question, not a step.
+    fn evaluate_dual(&self, _time: f64, _values: &mut DualValues<'_>) -> Option<Result<(), Error>> {
+        None
     }
 
     /// Bring the states back onto their manifold after a Co-Simulation integration step
@@ -213,7 +232,11 @@ macro_rules! export_fmi2 {
                 > = ::std::sync::OnceLock::new();
                 DESCRIPTION
                     .get_or_init(|| {
-                        $crate::Description::build(<$unit as $crate::Unit>::model_info())
+                        $crate::Description::build(
+                            <$unit as $crate::Unit>::model_info().directional_derivatives(
+                                <$unit as $crate::Unit>::DIRECTIONAL_DERIVATIVES,
+                            ),
+                        )
                     })
                     .as_ref()
                     .map_err(|e| e.as_str())

@@ -71,6 +71,22 @@ pub struct Variable {
     /// For outputs and derivatives: the inputs and states they depend on
     /// (`ModelStructure` dependencies). `None` is an error at build time for those.
     pub depends_on: Option<Vec<Vr>>,
+    /// The array this scalar is an element of (FMI 2 scalarizes arrays as `name[i]` or
+    /// `name[j,i]`; FMI 3 declares the array once, at the value reference of its first element).
+    pub array: Option<ArrayElement>,
+}
+
+/// Where a scalar sits in its array variable.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ArrayElement {
+    /// The array's name (`position`, `der(position)`).
+    pub name: String,
+    /// Its dimensions: `[n]` for a vector, `[rows, cols]` for a matrix (row-major).
+    pub dims: Vec<usize>,
+    /// This element's 0-based position in row-major order.
+    pub index: usize,
+    /// The array's description, without the component suffix.
+    pub description: String,
 }
 
 impl Variable {
@@ -120,6 +136,8 @@ pub struct Builder {
     /// Columns of a matrix variable `name[j,i]` (row-major value references).
     cols: Option<usize>,
     component_names: Option<&'static [&'static str]>,
+    /// Element-wise dependencies: element `i` also depends on element `i` of each.
+    each: Vec<crate::declare::Span>,
 }
 
 /// A Real variable `name` at value reference `vr` with unit `unit`. Causality defaults to local.
@@ -142,11 +160,13 @@ pub fn real(name: &str, vr: Vr, unit: &'static str) -> Builder {
                 derivative_of: None,
             },
             depends_on: None,
+            array: None,
         },
         starts: None,
         len: None,
         cols: None,
         component_names: None,
+        each: Vec::new(),
     }
 }
 
@@ -300,10 +320,80 @@ impl Builder {
         self
     }
 
+    /// Everything a [`Var`](crate::declare::Var) declares, applied to the builder of its type.
+    pub(crate) fn with_declaration(mut self, d: &crate::declare::Var) -> Self {
+        use crate::declare::{Start, Type};
+        self.var.description = d.description.to_string();
+        self.var.causality = d.causality;
+        self.var.variability = d.variability;
+        self.var.initial = d.initial;
+        let itself = (d.depends_on_itself && !d.independent_elements).then_some(d.span());
+        self.each = d.depends_on_each.map(<[_]>::to_vec).unwrap_or_default();
+        if d.depends_on_itself && d.independent_elements {
+            self.each.push(d.span());
+        }
+        self.var.depends_on = match (itself, d.depends_on, self.each.is_empty()) {
+            (None, None, true) => None,
+            (itself, spans, _) => Some(
+                itself
+                    .iter()
+                    .chain(spans.unwrap_or_default())
+                    .flat_map(|s| s.iter())
+                    .collect(),
+            ),
+        };
+        match d.start {
+            Start::None => {}
+            Start::Value(x) => self = self.start(x),
+            Start::Each(values) => self.starts = Some(values.to_vec()),
+            Start::Text(t) => {
+                if let Kind::String { start } = &mut self.var.kind {
+                    *start = Some(t.to_string());
+                }
+            }
+        }
+        if let Some(x) = d.min {
+            self = self.min(x);
+        }
+        if let Some(x) = d.max {
+            self = self.max(x);
+        }
+        if let Type::Real {
+            display_unit,
+            nominal,
+            ..
+        } = d.ty
+        {
+            if let Some(u) = display_unit {
+                self = self.display_unit(u);
+            }
+            if let Some(x) = nominal {
+                self = self.nominal(x);
+            }
+        }
+        if let (Some(state), Kind::Real { derivative_of, .. }) =
+            (d.derivative_of, &mut self.var.kind)
+        {
+            *derivative_of = Some(state);
+        }
+        if d.array {
+            self.len = Some(d.len() as usize);
+            if d.dims[1] > 1 {
+                self.cols = Some(d.dims[1] as usize);
+            }
+        }
+        self.component_names = d.components;
+        self
+    }
+
     /// The scalar variables this builder stands for.
     pub fn build(self) -> Vec<Variable> {
         let Some(n) = self.len else {
-            return vec![self.var];
+            let mut v = self.var;
+            if let Some(deps) = &mut v.depends_on {
+                deps.extend(self.each.iter().map(|s| s.vr));
+            }
+            return vec![v];
         };
         (0..n)
             .map(|i| {
@@ -323,9 +413,21 @@ impl Builder {
                     None => format!("{}[{index}]", self.var.name),
                 };
                 v.vr = self.var.vr + i as Vr;
+                v.array = Some(ArrayElement {
+                    name: self.var.name.clone(),
+                    dims: match self.cols {
+                        Some(c) => vec![n / c, c],
+                        None => vec![n],
+                    },
+                    index: i,
+                    description: self.var.description.clone(),
+                });
                 let component = i % self.cols.unwrap_or(usize::MAX);
                 if let Some(c) = self.component_names.and_then(|names| names.get(component)) {
                     v.description = format!("{} ({c})", self.var.description);
+                }
+                if let Some(deps) = &mut v.depends_on {
+                    deps.extend(self.each.iter().map(|s| s.vr + i as Vr));
                 }
                 if let (Some(starts), Kind::Real { start, .. }) = (&self.starts, &mut v.kind) {
                     *start = Some(starts[i]);
@@ -381,6 +483,8 @@ pub struct ModelInfo {
     pub max_internal_step: f64,
     /// Files shipped in the FMU's `resources/` folder.
     pub resources: Vec<(&'static str, &'static [u8])>,
+    /// `providesDirectionalDerivative` (from [`crate::Unit::DIRECTIONAL_DERIVATIVES`]).
+    pub directional_derivatives: bool,
 }
 
 impl ModelInfo {
@@ -392,12 +496,55 @@ impl ModelInfo {
             default_experiment: DefaultExperiment::default(),
             max_internal_step: 1e-3,
             resources: Vec::new(),
+            directional_derivatives: false,
         }
     }
-    /// Add a variable (or a vector of them).
-    pub fn var(mut self, b: Builder) -> Self {
-        self.variables.extend(b.build());
+    pub fn directional_derivatives(mut self, provided: bool) -> Self {
+        self.directional_derivatives = provided;
         self
+    }
+    /// Add a variable (or a vector of them).
+    pub fn var(mut self, b: impl Into<Builder>) -> Self {
+        self.variables.extend(b.into().build());
+        self
+    }
+    /// Add declared variables in order (a `#[variables]` module's `VARIABLES`); the places of
+    /// parameter blocks are skipped, their modules add them.
+    pub fn vars(mut self, declared: &[crate::declare::Var]) -> Self {
+        for v in declared {
+            if v.ty != crate::declare::Type::Block {
+                self = self.var(*v);
+            }
+        }
+        self
+    }
+    /// Declared variables placed from `at` on (a shared parameter block in a unit).
+    pub fn vars_at(self, declared: &[crate::declare::Var], at: impl crate::Place) -> Self {
+        let base = at.vr();
+        self.vars(&declared.iter().map(|v| v.offset(base)).collect::<Vec<_>>())
+    }
+    /// The start value of the scalars from `at` on, where the default is computed (a
+    /// library's defaults) rather than a constant of the declaration.
+    pub fn set_starts(mut self, at: impl crate::Place, values: &[f64]) -> Self {
+        for (i, value) in values.iter().enumerate() {
+            let vr = at.vr() + i as Vr;
+            let v = self
+                .variables
+                .iter_mut()
+                .find(|v| v.vr == vr)
+                .unwrap_or_else(|| panic!("set_starts: no variable at value reference {vr}"));
+            match &mut v.kind {
+                Kind::Real { start, .. } => *start = Some(*value),
+                Kind::Integer { start, .. } => *start = Some(*value as i32),
+                Kind::Boolean { start } => *start = Some(*value != 0.0),
+                Kind::String { .. } => panic!("set_starts: '{}' is a String", v.name),
+            }
+        }
+        self
+    }
+    /// [`ModelInfo::set_starts`] of one scalar.
+    pub fn set_start(self, at: impl crate::Place, value: f64) -> Self {
+        self.set_starts(at, &[value])
     }
     pub fn experiment(mut self, e: DefaultExperiment) -> Self {
         self.default_experiment = e;

@@ -1,6 +1,54 @@
 //! The value store of one instance: every variable's current value, indexed by value reference.
 
+use crate::declare::Var;
 use crate::model::{Kind, ModelInfo, Vr};
+
+/// Where a value lives: a declared variable ([`Var`], its first scalar) or a bare value
+/// reference (an element computed from one, `PREVIEW.row(r)`).
+pub trait Place: Copy {
+    fn vr(self) -> Vr;
+    /// The scalars the place covers, where known (checked when an array is read or written).
+    fn scalars(self) -> Option<u32> {
+        None
+    }
+}
+
+impl Place for Vr {
+    #[inline]
+    fn vr(self) -> Vr {
+        self
+    }
+}
+
+impl Place for Var {
+    #[inline]
+    fn vr(self) -> Vr {
+        self.vr
+    }
+    #[inline]
+    fn scalars(self) -> Option<u32> {
+        Some(Var::len(&self))
+    }
+}
+
+impl Place for &Var {
+    #[inline]
+    fn vr(self) -> Vr {
+        self.vr
+    }
+    #[inline]
+    fn scalars(self) -> Option<u32> {
+        Some(Var::len(self))
+    }
+}
+
+/// An array access must stay inside a declared variable.
+#[inline]
+fn check_len(place: impl Place, n: usize) {
+    if let Some(len) = place.scalars() {
+        debug_assert!(n <= len as usize, "{n} values at a variable of {len}");
+    }
+}
 use serde::{Deserialize, Serialize};
 
 /// Current values of all variables, one dense array per type, indexed by value reference.
@@ -54,47 +102,49 @@ impl Values {
     }
 
     #[inline]
-    pub fn real(&self, vr: Vr) -> f64 {
-        self.reals[vr as usize]
+    pub fn real(&self, at: impl Place) -> f64 {
+        self.reals[at.vr() as usize]
     }
     #[inline]
-    pub fn set_real(&mut self, vr: Vr, value: f64) {
-        self.reals[vr as usize] = value;
+    pub fn set_real(&mut self, at: impl Place, value: f64) {
+        self.reals[at.vr() as usize] = value;
     }
     /// `N` consecutive reals from `vr` (a vector variable).
     #[inline]
-    pub fn array<const N: usize>(&self, vr: Vr) -> [f64; N] {
-        let i = vr as usize;
+    pub fn array<const N: usize>(&self, at: impl Place) -> [f64; N] {
+        check_len(at, N);
+        let i = at.vr() as usize;
         self.reals[i..i + N]
             .try_into()
             .expect("N consecutive reals")
     }
     #[inline]
-    pub fn set_array(&mut self, vr: Vr, values: &[f64]) {
-        let i = vr as usize;
+    pub fn set_array(&mut self, at: impl Place, values: &[f64]) {
+        check_len(at, values.len());
+        let i = at.vr() as usize;
         self.reals[i..i + values.len()].copy_from_slice(values);
     }
     #[inline]
-    pub fn integer(&self, vr: Vr) -> i32 {
-        self.integers[vr as usize]
+    pub fn integer(&self, at: impl Place) -> i32 {
+        self.integers[at.vr() as usize]
     }
     #[inline]
-    pub fn set_integer(&mut self, vr: Vr, value: i32) {
-        self.integers[vr as usize] = value;
+    pub fn set_integer(&mut self, at: impl Place, value: i32) {
+        self.integers[at.vr() as usize] = value;
     }
     #[inline]
-    pub fn boolean(&self, vr: Vr) -> bool {
-        self.booleans[vr as usize]
+    pub fn boolean(&self, at: impl Place) -> bool {
+        self.booleans[at.vr() as usize]
     }
     #[inline]
-    pub fn set_boolean(&mut self, vr: Vr, value: bool) {
-        self.booleans[vr as usize] = value;
+    pub fn set_boolean(&mut self, at: impl Place, value: bool) {
+        self.booleans[at.vr() as usize] = value;
     }
-    pub fn string(&self, vr: Vr) -> &str {
-        &self.strings[vr as usize]
+    pub fn string(&self, at: impl Place) -> &str {
+        &self.strings[at.vr() as usize]
     }
-    pub fn set_string(&mut self, vr: Vr, value: &str) {
-        self.strings[vr as usize] = value.to_string();
+    pub fn set_string(&mut self, at: impl Place, value: &str) {
+        self.strings[at.vr() as usize] = value.to_string();
     }
 }
 

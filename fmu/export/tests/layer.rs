@@ -3,7 +3,8 @@
 
 use fmu_export::ffi::*;
 use fmu_export::{
-    Error, Exported, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, api, export_fmi2, real,
+    Error, Exported, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, api, export_fmi2,
+    model::real,
 };
 use serde::{Deserialize, Serialize};
 use std::ffi::CString;

@@ -4,12 +4,10 @@
 //! A plain library (no `fmi2*` symbols): each block declares its variables from a base value
 //! reference and reads them back into the model type.
 
-use fmu_export::model::Builder;
-use fmu_export::{Error, ModelInfo, Setup, Values, Vr, boolean, integer, real, string};
+use fmu_export::{Error, ModelInfo, Place, Setup, Values};
 use nalgebra::{Matrix3, Vector3};
 use vtol_controllers::trajectory::{Trajectory, TrajectoryError};
-use vtol_models::honghu;
-use vtol_models::limits::{self, Range};
+
 use vtol_models::propulsion::{
     ModelKind, MotorParams, PropellerParams, PropulsionModel, PropulsionParams,
 };
@@ -17,19 +15,6 @@ use vtol_models::rigid_body::RigidBodyParams;
 use vtol_models::tailsitter_aero::{AeroError, AeroParams, AeroTable, TailsitterAero};
 
 const NED: &[&str] = &["north", "east", "down"];
-
-/// Declares a variable's physical range: `min`/`max` in modelDescription.xml, which the export
-/// layer checks at every set, from a range of `vtol_models::limits` (the one the model's own
-/// validation accepts) or of a controller.
-pub trait Ranged {
-    fn range(self, range: &Range) -> Self;
-}
-
-impl Ranged for Builder {
-    fn range(self, range: &Range) -> Self {
-        self.min(*range.start()).max(*range.end())
-    }
-}
 
 /// Largest file a unit reads (a coefficient table, a trajectory), bytes. The shipped ones are
 /// ≤ 200 kB and a 1° × 1° table over the whole envelope ~6 MB; the bound keeps a wrong path
@@ -83,64 +68,151 @@ pub fn read_text(parameter: &str, path: &std::path::Path) -> Result<String, Erro
 /// `inertia_products[3]`, `gravity[3]` at `base`, `base+1`, `base+4`, `base+7`.
 pub mod rigid_body {
     use super::*;
+    pub use vars::VARIABLES;
 
-    pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
-        info.var(real("mass", base, "kg").parameter().start(honghu::MASS).range(&limits::MASS).describe("Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)"))
-            .var(real("inertia", base + 1, "kg.m2").parameter().starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia, body frame (estimated from the geometry, models/src/honghu.rs)"))
-            .var(real("inertia_products", base + 4, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]; J must be positive definite)"))
-            .var(real("gravity", base + 7, "m/s2").parameter().starts(&[0.0, 0.0, honghu::GRAVITY]).range(&limits::GRAVITY).components(NED).describe("Gravity vector g, world NED"))
+    /// The block's variables, from value reference 0; a unit places them at its block.
+    #[fmu_export::variables]
+    pub mod vars {
+        use fmu_export::declare::{Var, real};
+        use vtol_models::{honghu, limits};
+
+        /// Total mass m (Hong Hu: 2.4 kg, Lu et al. 8.1)
+        pub const MASS: Var = real("mass", "kg")
+            .parameter()
+            .start(honghu::MASS)
+            .range(&limits::MASS);
+        /// Principal moments of inertia, body frame (estimated from the geometry,
+        /// models/src/honghu.rs)
+        pub const INERTIA: Var = real("inertia", "kg.m2")
+            .parameter()
+            .starts(&[honghu::INERTIA_XX, honghu::INERTIA_YY, honghu::INERTIA_ZZ])
+            .range(&limits::INERTIA)
+            .components(&["Jxx", "Jyy", "Jzz"]);
+        /// Products of inertia (J = [[Jxx,Jxy,Jxz],[Jxy,Jyy,Jyz],[Jxz,Jyz,Jzz]]; J must be
+        /// positive definite)
+        pub const INERTIA_PRODUCTS: Var = real("inertia_products", "kg.m2")
+            .parameter()
+            .vector(3)
+            .range(&limits::INERTIA_PRODUCT)
+            .components(&["Jxy", "Jxz", "Jyz"]);
+        /// Gravity vector g, world NED
+        pub const GRAVITY: Var = real("gravity", "m/s2")
+            .parameter()
+            .starts(&[0.0, 0.0, honghu::GRAVITY])
+            .range(&limits::GRAVITY)
+            .components(super::NED);
+    }
+    use vars::*;
+
+    /// The block's variables placed at `at` (the unit's `block(VARIABLES)`).
+    pub fn declare(info: ModelInfo, at: impl Place) -> ModelInfo {
+        VARIABLES
+            .iter()
+            .fold(info, |info, v| info.var(v.offset(at.vr())))
     }
 
     /// The validated parameters; an error names the offending one.
-    pub fn read(v: &Values, base: Vr) -> Result<RigidBodyParams, Error> {
-        let j = v.array::<3>(base + 1);
-        let p = v.array::<3>(base + 4);
+    pub fn read(v: &Values, at: impl Place) -> Result<RigidBodyParams, Error> {
+        let base = at.vr();
+        let j = v.array::<3>(base + INERTIA.vr);
+        let p = v.array::<3>(base + INERTIA_PRODUCTS.vr);
         let params = RigidBodyParams {
-            mass: v.real(base),
+            mass: v.real(base + MASS.vr),
             inertia: Matrix3::new(j[0], p[0], p[1], p[0], j[1], p[2], p[1], p[2], j[2]),
-            gravity: Vector3::from(v.array::<3>(base + 7)),
+            gravity: Vector3::from(v.array::<3>(base + GRAVITY.vr)),
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
         Ok(params)
     }
 }
 
-/// The aerodynamic model of Lu et al. eq. (3)–(11): reference geometry, damping derivatives
-/// at `base..base+7` and the coefficient table file at `base + 10`.
+/// The aerodynamic model of Lu et al. eq. (3)–(11): reference geometry, damping derivatives,
+/// coefficient scales and the coefficient table file.
 pub mod aero {
     use super::*;
+    pub use vars::VARIABLES;
 
     pub const DEFAULT_TABLE: &str = "honghu_aero.csv";
 
-    pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
+    /// The block's variables, from value reference 0; a unit places them at its block.
+    #[fmu_export::variables]
+    pub mod vars {
+        use fmu_export::declare::{Var, real, string};
+        use vtol_models::limits;
+
+        /// Air density rho (ISA sea level 1.225)
+        pub const AIR_DENSITY: Var = real("air_density", "kg/m3")
+            .parameter()
+            .range(&limits::AIR_DENSITY);
+        /// Reference (wing) area S
+        pub const WING_AREA: Var = real("wing_area", "m2").parameter().range(&limits::AREA);
+        /// Mean aerodynamic chord c (pitch reference length)
+        pub const MEAN_CHORD: Var = real("mean_chord", "m").parameter().range(&limits::LENGTH);
+        /// Wing span b (roll and yaw reference length)
+        pub const SPAN: Var = real("span", "m").parameter().range(&limits::LENGTH);
+        /// Roll damping derivative C_lp (per unit p b / 2V), <= 0
+        pub const ROLL_DAMPING: Var = real("roll_damping", "1")
+            .parameter()
+            .range(&limits::DAMPING_DERIVATIVE);
+        /// Pitch damping derivative C_mq (per unit q c / 2V), <= 0
+        pub const PITCH_DAMPING: Var = real("pitch_damping", "1")
+            .parameter()
+            .range(&limits::DAMPING_DERIVATIVE);
+        /// Yaw damping derivative C_nr (per unit r b / 2V), <= 0
+        pub const YAW_DAMPING: Var = real("yaw_damping", "1")
+            .parameter()
+            .range(&limits::DAMPING_DERIVATIVE);
+        /// Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)
+        pub const LIFT_SCALE: Var = real("lift_scale", "1")
+            .parameter()
+            .start(1.0)
+            .range(&limits::COEFFICIENT_SCALE);
+        /// Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)
+        pub const DRAG_SCALE: Var = real("drag_scale", "1")
+            .parameter()
+            .start(1.0)
+            .range(&limits::COEFFICIENT_SCALE);
+        /// Coefficient table CSV (alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn): a file in resources/,
+        /// an absolute path or a file:// URI
+        #[vr(10)]
+        pub const COEFFICIENT_TABLE: Var = string("coefficient_table", super::DEFAULT_TABLE);
+    }
+    use vars::*;
+
+    /// The block's variables placed at `at` (the unit's `block(VARIABLES)`), the Hong Hu
+    /// geometry and damping as defaults, the table shipped in `resources/`.
+    pub fn declare(info: ModelInfo, at: impl Place) -> ModelInfo {
         let p = AeroParams::honghu();
-        info.var(real("air_density", base, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225)"))
-            .var(real("wing_area", base + 1, "m2").parameter().start(p.wing_area).range(&limits::AREA).describe("Reference (wing) area S"))
-            .var(real("mean_chord", base + 2, "m").parameter().start(p.mean_chord).range(&limits::LENGTH).describe("Mean aerodynamic chord c (pitch reference length)"))
-            .var(real("span", base + 3, "m").parameter().start(p.span).range(&limits::LENGTH).describe("Wing span b (roll and yaw reference length)"))
-            .var(real("roll_damping", base + 4, "1").parameter().start(p.roll_damping).range(&limits::DAMPING_DERIVATIVE).describe("Roll damping derivative C_lp (per unit p b / 2V), <= 0"))
-            .var(real("pitch_damping", base + 5, "1").parameter().start(p.pitch_damping).range(&limits::DAMPING_DERIVATIVE).describe("Pitch damping derivative C_mq (per unit q c / 2V), <= 0"))
-            .var(real("yaw_damping", base + 6, "1").parameter().start(p.yaw_damping).range(&limits::DAMPING_DERIVATIVE).describe("Yaw damping derivative C_nr (per unit r b / 2V), <= 0"))
-            .var(real("lift_scale", base + 7, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_L of the table (model mismatch; the nominal profile's plant: 1.10)"))
-            .var(real("drag_scale", base + 8, "1").parameter().start(1.0).range(&limits::COEFFICIENT_SCALE).describe("Factor on every C_D of the table (model mismatch; the nominal profile's plant: 1.15)"))
-            .var(string("coefficient_table", base + 10, DEFAULT_TABLE).describe("Coefficient table CSV (alpha_deg,beta_deg,CL,CD,CY,Cl,Cm,Cn): a file in resources/, an absolute path or a file:// URI"))
-            .resource(DEFAULT_TABLE, vtol_models::tailsitter_aero::HONGHU_TABLE_CSV.as_bytes())
+        let base = at.vr();
+        info.vars_at(VARIABLES, base)
+            .set_start(base + AIR_DENSITY.vr, p.air_density)
+            .set_start(base + WING_AREA.vr, p.wing_area)
+            .set_start(base + MEAN_CHORD.vr, p.mean_chord)
+            .set_start(base + SPAN.vr, p.span)
+            .set_start(base + ROLL_DAMPING.vr, p.roll_damping)
+            .set_start(base + PITCH_DAMPING.vr, p.pitch_damping)
+            .set_start(base + YAW_DAMPING.vr, p.yaw_damping)
+            .resource(
+                DEFAULT_TABLE,
+                vtol_models::tailsitter_aero::HONGHU_TABLE_CSV.as_bytes(),
+            )
     }
 
     /// The model with its table read from the file parameter; errors name the file and line.
-    pub fn load(setup: &Setup<'_>, base: Vr) -> Result<TailsitterAero, Error> {
+    pub fn load(setup: &Setup<'_>, at: impl Place) -> Result<TailsitterAero, Error> {
         let v = setup.values;
+        let at = |var: fmu_export::declare::Var| at.vr() + var.vr;
         let params = AeroParams {
-            air_density: v.real(base),
-            wing_area: v.real(base + 1),
-            mean_chord: v.real(base + 2),
-            span: v.real(base + 3),
-            roll_damping: v.real(base + 4),
-            pitch_damping: v.real(base + 5),
-            yaw_damping: v.real(base + 6),
+            air_density: v.real(at(AIR_DENSITY)),
+            wing_area: v.real(at(WING_AREA)),
+            mean_chord: v.real(at(MEAN_CHORD)),
+            span: v.real(at(SPAN)),
+            roll_damping: v.real(at(ROLL_DAMPING)),
+            pitch_damping: v.real(at(PITCH_DAMPING)),
+            yaw_damping: v.real(at(YAW_DAMPING)),
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
-        let path = setup.resolve_file("coefficient_table", v.string(base + 10))?;
+        let path = setup.resolve_file("coefficient_table", v.string(at(COEFFICIENT_TABLE)))?;
         let text = read_text("coefficient_table", &path)?;
         let table = AeroTable::from_csv(&text).map_err(|e| match e {
             AeroError::Csv {
@@ -150,7 +222,7 @@ pub mod aero {
             } => file_error("coefficient_table", &path, line, column, &expected),
             other => Error::new(format!("coefficient_table '{}': {other}", path.display())),
         })?;
-        let (lift, drag) = (v.real(base + 7), v.real(base + 8));
+        let (lift, drag) = (v.real(at(LIFT_SCALE)), v.real(at(DRAG_SCALE)));
         let table = if (lift, drag) == (1.0, 1.0) {
             table
         } else {
@@ -296,10 +368,21 @@ pub mod trajectory {
         ),
     ];
 
-    pub fn declare(info: ModelInfo, vr: Vr) -> ModelInfo {
-        let mut info = info.var(string("trajectory_file", vr, SHIPPED[0].0).describe(
-            "Trajectory JSON (format vtol-fmu/flat-output-trajectory): the name of a file in resources/ (every file of examples/trajectories/ is shipped there), an absolute path or a file:// URI",
-        ));
+    /// The file parameter, declared here for every unit that plays a trajectory.
+    #[fmu_export::variables]
+    pub mod vars {
+        use fmu_export::declare::{Var, string};
+
+        /// Trajectory JSON (format vtol-fmu/flat-output-trajectory): the name of a file in
+        /// resources/ (every file of examples/trajectories/ is shipped there), an absolute path
+        /// or a file:// URI
+        pub const TRAJECTORY_FILE: Var = string("trajectory_file", super::SHIPPED[0].0);
+    }
+    pub use vars::VARIABLES;
+
+    /// The file parameter at `at`, with every shipped trajectory in `resources/`.
+    pub fn declare(info: ModelInfo, at: impl Place) -> ModelInfo {
+        let mut info = info.vars_at(VARIABLES, at);
         for (name, text) in SHIPPED {
             info = info.resource(name, text.as_bytes());
         }
@@ -307,8 +390,8 @@ pub mod trajectory {
     }
 
     /// Read and parse the file; errors name the file and what is wrong in it.
-    pub fn load(setup: &Setup<'_>, vr: Vr) -> Result<Trajectory, Error> {
-        let path = setup.resolve_file("trajectory_file", setup.values.string(vr))?;
+    pub fn load(setup: &Setup<'_>, at: impl Place) -> Result<Trajectory, Error> {
+        let path = setup.resolve_file("trajectory_file", setup.values.string(at))?;
         let text = read_text("trajectory_file", &path)?;
         Trajectory::from_json(&text).map_err(|e| match e {
             TrajectoryError::Json {
@@ -321,78 +404,77 @@ pub mod trajectory {
     }
 }
 
-/// The four motors and propellers (`vtol_models::propulsion`): `time_constant`,
-/// `max_rotor_speed`, `thrust_coefficient`, `torque_coefficient` at `base..base+3`,
-/// `rotor_position[4,3]` at `base+4`, `spin[4]` at `base+16`.
+/// The four motors and propellers (`vtol_models::propulsion`): time constant, top speed,
+/// rotor coefficients, rotor positions and spins.
 pub mod propulsion {
     use super::*;
+    pub use vars::VARIABLES;
 
-    pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
+    /// The block's variables, from value reference 0; a unit places them at its block.
+    #[fmu_export::variables]
+    pub mod vars {
+        use fmu_export::declare::{Var, real};
+        use vtol_models::limits;
+
+        /// Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms); at least 1 ms,
+        /// the Co-Simulation substep, for which RK4 is stable
+        pub const TIME_CONSTANT: Var = real("time_constant", "s")
+            .parameter()
+            .range(&limits::MOTOR_TIME_CONSTANT);
+        /// Rotor speed at full throttle (steady state): thrust = T_max throttle
+        pub const MAX_ROTOR_SPEED: Var = real("max_rotor_speed", "rad/s")
+            .parameter()
+            .range(&limits::MAX_ROTOR_SPEED)
+            .display_unit("rpm");
+        /// k_f in T = k_f w^2 (APC 13x10 static data), N s^2/rad^2
+        pub const THRUST_COEFFICIENT: Var = real("thrust_coefficient", "N.s2")
+            .parameter()
+            .range(&limits::THRUST_COEFFICIENT);
+        /// k_m in Q = k_m w^2 (APC 13x10 static data), N m s^2/rad^2
+        pub const TORQUE_COEFFICIENT: Var = real("torque_coefficient", "N.m.s2")
+            .parameter()
+            .range(&limits::TORQUE_COEFFICIENT);
+        /// Rotor hub positions from the centre of mass, body FRD (row = rotor)
+        pub const ROTOR_POSITION: Var = real("rotor_position", "m")
+            .parameter()
+            .matrix(4, 3)
+            .range(&limits::OFFSET)
+            .components(&["x", "y", "z"]);
+        /// Sign of each rotor's reaction torque along x_b (+1 or -1)
+        pub const SPIN: Var = real("spin", "1").parameter().vector(4).min(-1.0).max(1.0);
+    }
+    use vars::*;
+
+    /// The block's variables placed at `at`, the Hong Hu rotors as defaults.
+    pub fn declare(info: ModelInfo, at: impl Place) -> ModelInfo {
         let p = PropulsionParams::honghu();
+        let base = at.vr();
         let positions: Vec<f64> = p
             .rotor_positions
             .iter()
             .flat_map(|r| [r.x, r.y, r.z])
             .collect();
-        info.var(
-            real("time_constant", base, "s")
-                .parameter()
-                .start(p.time_constant)
-                .range(&limits::MOTOR_TIME_CONSTANT)
-                .describe("Motor speed time constant tau_m (nominal profile 30 ms, ideal 5 ms); at least 1 ms, the Co-Simulation substep, for which RK4 is stable"),
-        )
-        .var(
-            real("max_rotor_speed", base + 1, "rad/s")
-                .parameter()
-                .start(p.max_rotor_speed)
-                .range(&limits::MAX_ROTOR_SPEED)
-                .display_unit("rpm")
-                .describe("Rotor speed at full throttle (steady state): thrust = T_max throttle"),
-        )
-        .var(
-            real("thrust_coefficient", base + 2, "N.s2")
-                .parameter()
-                .start(p.thrust_coefficient)
-                .range(&limits::THRUST_COEFFICIENT)
-                .describe("k_f in T = k_f w^2 (APC 13x10 static data), N s^2/rad^2"),
-        )
-        .var(
-            real("torque_coefficient", base + 3, "N.m.s2")
-                .parameter()
-                .start(p.torque_coefficient)
-                .range(&limits::TORQUE_COEFFICIENT)
-                .describe("k_m in Q = k_m w^2 (APC 13x10 static data), N m s^2/rad^2"),
-        )
-        .var(
-            real("rotor_position", base + 4, "m")
-                .parameter()
-                .matrix(4, 3)
-                .starts(&positions)
-                .range(&limits::OFFSET)
-                .components(&["x", "y", "z"])
-                .describe("Rotor hub positions from the centre of mass, body FRD (row = rotor)"),
-        )
-        .var(
-            real("spin", base + 16, "1")
-                .parameter()
-                .starts(&p.spin)
-                .min(-1.0)
-                .max(1.0)
-                .describe("Sign of each rotor's reaction torque along x_b (+1 or -1)"),
-        )
+        info.vars_at(VARIABLES, base)
+            .set_start(base + TIME_CONSTANT.vr, p.time_constant)
+            .set_start(base + MAX_ROTOR_SPEED.vr, p.max_rotor_speed)
+            .set_start(base + THRUST_COEFFICIENT.vr, p.thrust_coefficient)
+            .set_start(base + TORQUE_COEFFICIENT.vr, p.torque_coefficient)
+            .set_starts(base + ROTOR_POSITION.vr, &positions)
+            .set_starts(base + SPIN.vr, &p.spin)
     }
 
-    pub fn read(v: &Values, base: Vr) -> Result<PropulsionParams, Error> {
-        let pos = v.array::<12>(base + 4);
+    pub fn read(v: &Values, at: impl Place) -> Result<PropulsionParams, Error> {
+        let at = |var: fmu_export::declare::Var| at.vr() + var.vr;
+        let pos = v.array::<12>(at(ROTOR_POSITION));
         let params = PropulsionParams {
-            time_constant: v.real(base),
-            max_rotor_speed: v.real(base + 1),
-            thrust_coefficient: v.real(base + 2),
-            torque_coefficient: v.real(base + 3),
+            time_constant: v.real(at(TIME_CONSTANT)),
+            max_rotor_speed: v.real(at(MAX_ROTOR_SPEED)),
+            thrust_coefficient: v.real(at(THRUST_COEFFICIENT)),
+            torque_coefficient: v.real(at(TORQUE_COEFFICIENT)),
             rotor_positions: std::array::from_fn(|i| {
                 Vector3::new(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2])
             }),
-            spin: v.array::<4>(base + 16),
+            spin: v.array::<4>(at(SPIN)),
         };
         params.validate().map_err(|e| Error::new(e.to_string()))?;
         Ok(params)
@@ -400,46 +482,109 @@ pub mod propulsion {
 }
 
 /// The physical propulsion model (`vtol_models::propulsion::{motor, propeller}`) and the model
-/// selector: `model` (Integer) at `base`, `torque_constant`, `motor_resistance`,
-/// `no_load_current`, `rotor_inertia`, `supply_voltage`, `current_limit` at `base+1..base+6`,
-/// `regenerative_braking` (Boolean) at `base+7`, `propeller_diameter`, `air_density` at
-/// `base+8`, `base+9`.
+/// selector.
 pub mod motor_propeller {
     use super::*;
+    pub use vars::VARIABLES;
 
-    pub fn declare(info: ModelInfo, base: Vr) -> ModelInfo {
-        let m = MotorParams::honghu();
-        let p = PropellerParams::honghu();
-        info.var(integer("model", base, 1).min(0.0).max(1.0).describe("Propulsion model: 0 ideal (first-order lag time_constant, thrust linear in throttle, T = k_f w^2, Q = k_m w^2, no inflow; the ideal profile), 1 motor_propeller (DC motor on the battery driving the APC 13x10E in axial flow: C_T(J), C_P(J) of APC's data continued into windmilling)"))
-            .var(real("torque_constant", base + 1, "N.m/A").parameter().start(m.torque_constant).range(&limits::MOTOR_CONSTANT).describe("Motor torque constant K_t = back-EMF constant K_e = 60/(2 pi KV) (MN5006 KV450: 0.02122); model 1"))
-            .var(real("motor_resistance", base + 2, "Ohm").parameter().start(m.resistance).range(&limits::MOTOR_RESISTANCE).describe("Total resistance of the motor circuit (winding 0.060, ESC, wiring, pack): 0.22 from T-MOTOR's full-throttle test; model 1"))
-            .var(real("no_load_current", base + 3, "A").parameter().start(m.no_load_current).range(&limits::CURRENT).describe("No-load current I_0 (friction and iron losses as the torque K_t I_0; MN5006: 0.9 A); model 1"))
-            .var(real("rotor_inertia", base + 4, "kg.m2").parameter().start(m.rotor_inertia).range(&limits::ROTOR_INERTIA).describe("Axial inertia of propeller and motor bell J_r (APC 13x10E 1.51e-4 + bell 2.3e-5, estimated); J_r R / K_t^2 must be >= 1 ms; model 1"))
-            .var(real("supply_voltage", base + 5, "V").parameter().start(m.supply_voltage).range(&limits::SUPPLY_VOLTAGE).describe("Loaded battery voltage, V_m = throttle V_bat (6S; 22.42 V hovers at the paper's 43 %); model 1"))
-            .var(real("current_limit", base + 6, "A").parameter().start(m.current_limit).range(&limits::CURRENT_LIMIT).describe("Motor current limit (MN5006: 26 A for 180 s); model 1"))
-            .var(boolean("regenerative_braking", base + 7, m.regenerative_braking).describe("ESC lets the current reverse (active freewheeling): a throttle cut brakes the rotor; false: current >= 0, the propeller freewheels; model 1"))
-            .var(real("propeller_diameter", base + 8, "m").parameter().start(p.diameter).range(&limits::LENGTH).describe("Reference diameter of the APC 13x10E coefficients (12.95 in, APC's normalisation); model 1"))
-            .var(real("air_density", base + 9, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the propeller loads; model 1"))
+    /// The block's variables, from value reference 0; a unit places them at its block.
+    #[fmu_export::variables]
+    pub mod vars {
+        use fmu_export::declare::{Var, boolean, integer, real};
+        use vtol_models::limits;
+
+        /// Propulsion model: 0 ideal (first-order lag time_constant, thrust linear in throttle,
+        /// T = k_f w^2, Q = k_m w^2, no inflow; the ideal profile), 1 motor_propeller (DC motor
+        /// on the battery driving the APC 13x10E in axial flow: C_T(J), C_P(J) of APC's data
+        /// continued into windmilling)
+        pub const MODEL: Var = integer("model", 1).min(0.0).max(1.0);
+        /// Motor torque constant K_t = back-EMF constant K_e = 60/(2 pi KV) (MN5006 KV450:
+        /// 0.02122); model 1
+        pub const TORQUE_CONSTANT: Var = real("torque_constant", "N.m/A")
+            .parameter()
+            .range(&limits::MOTOR_CONSTANT);
+        /// Total resistance of the motor circuit (winding 0.060, ESC, wiring, pack): 0.22 from
+        /// T-MOTOR's full-throttle test; model 1
+        pub const MOTOR_RESISTANCE: Var = real("motor_resistance", "Ohm")
+            .parameter()
+            .range(&limits::MOTOR_RESISTANCE);
+        /// No-load current I_0 (friction and iron losses as the torque K_t I_0; MN5006: 0.9 A);
+        /// model 1
+        pub const NO_LOAD_CURRENT: Var = real("no_load_current", "A")
+            .parameter()
+            .range(&limits::CURRENT);
+        /// Axial inertia of propeller and motor bell J_r (APC 13x10E 1.51e-4 + bell 2.3e-5,
+        /// estimated); J_r R / K_t^2 must be >= 1 ms; model 1
+        pub const ROTOR_INERTIA: Var = real("rotor_inertia", "kg.m2")
+            .parameter()
+            .range(&limits::ROTOR_INERTIA);
+        /// Loaded battery voltage, V_m = throttle V_bat (6S; 22.42 V hovers at the paper's 43 %);
+        /// model 1
+        pub const SUPPLY_VOLTAGE: Var = real("supply_voltage", "V")
+            .parameter()
+            .range(&limits::SUPPLY_VOLTAGE);
+        /// Motor current limit (MN5006: 26 A for 180 s); model 1
+        pub const CURRENT_LIMIT: Var = real("current_limit", "A")
+            .parameter()
+            .range(&limits::CURRENT_LIMIT);
+        /// ESC lets the current reverse (active freewheeling): a throttle cut brakes the rotor;
+        /// false: current >= 0, the propeller freewheels; model 1
+        pub const REGENERATIVE_BRAKING: Var = boolean("regenerative_braking", false);
+        /// Reference diameter of the APC 13x10E coefficients (12.95 in, APC's normalisation);
+        /// model 1
+        pub const PROPELLER_DIAMETER: Var = real("propeller_diameter", "m")
+            .parameter()
+            .range(&limits::LENGTH);
+        /// Air density rho of the propeller loads; model 1
+        pub const AIR_DENSITY: Var = real("air_density", "kg/m3")
+            .parameter()
+            .range(&limits::AIR_DENSITY);
+    }
+    use vars::*;
+
+    /// The block's variables placed at `at`, the MN5006 and APC 13x10E as defaults.
+    pub fn declare(info: ModelInfo, at: impl Place) -> ModelInfo {
+        let (m, p) = (MotorParams::honghu(), PropellerParams::honghu());
+        let base = at.vr();
+        info.vars_at(VARIABLES, base)
+            .set_start(base + TORQUE_CONSTANT.vr, m.torque_constant)
+            .set_start(base + MOTOR_RESISTANCE.vr, m.resistance)
+            .set_start(base + NO_LOAD_CURRENT.vr, m.no_load_current)
+            .set_start(base + ROTOR_INERTIA.vr, m.rotor_inertia)
+            .set_start(base + SUPPLY_VOLTAGE.vr, m.supply_voltage)
+            .set_start(base + CURRENT_LIMIT.vr, m.current_limit)
+            .set_start(
+                base + REGENERATIVE_BRAKING.vr,
+                f64::from(u8::from(m.regenerative_braking)),
+            )
+            .set_start(base + PROPELLER_DIAMETER.vr, p.diameter)
+            .set_start(base + AIR_DENSITY.vr, p.air_density)
     }
 
     /// The validated model with the geometry and ideal constants `rotors`; an error names the
     /// parameter.
-    pub fn read(v: &Values, base: Vr, rotors: PropulsionParams) -> Result<PropulsionModel, Error> {
+    pub fn read(
+        v: &Values,
+        at: impl Place,
+        rotors: PropulsionParams,
+    ) -> Result<PropulsionModel, Error> {
+        let at = |var: fmu_export::declare::Var| at.vr() + var.vr;
         let model = PropulsionModel {
-            kind: ModelKind::from_index(v.integer(base)).map_err(|e| Error::new(e.to_string()))?,
+            kind: ModelKind::from_index(v.integer(at(MODEL)))
+                .map_err(|e| Error::new(e.to_string()))?,
             rotors,
             motor: MotorParams {
-                torque_constant: v.real(base + 1),
-                resistance: v.real(base + 2),
-                no_load_current: v.real(base + 3),
-                rotor_inertia: v.real(base + 4),
-                supply_voltage: v.real(base + 5),
-                current_limit: v.real(base + 6),
-                regenerative_braking: v.boolean(base + 7),
+                torque_constant: v.real(at(TORQUE_CONSTANT)),
+                resistance: v.real(at(MOTOR_RESISTANCE)),
+                no_load_current: v.real(at(NO_LOAD_CURRENT)),
+                rotor_inertia: v.real(at(ROTOR_INERTIA)),
+                supply_voltage: v.real(at(SUPPLY_VOLTAGE)),
+                current_limit: v.real(at(CURRENT_LIMIT)),
+                regenerative_braking: v.boolean(at(REGENERATIVE_BRAKING)),
             },
             propeller: PropellerParams {
-                diameter: v.real(base + 8),
-                air_density: v.real(base + 9),
+                diameter: v.real(at(PROPELLER_DIAMETER)),
+                air_density: v.real(at(AIR_DENSITY)),
             },
         };
         model.validate().map_err(|e| Error::new(e.to_string()))?;
@@ -447,9 +592,9 @@ pub mod motor_propeller {
     }
 }
 
-/// The `sample_period` parameter at `vr`, s: an error naming it unless finite and > 0.
-pub fn sample_period(v: &Values, vr: Vr) -> Result<f64, Error> {
-    let period = v.real(vr);
+/// The `sample_period` parameter at `at`, s: an error naming it unless finite and > 0.
+pub fn sample_period(v: &Values, at: impl Place) -> Result<f64, Error> {
+    let period = v.real(at);
     if period.is_finite() && period > 0.0 {
         Ok(period)
     } else {
@@ -469,26 +614,53 @@ pub fn warn_once(warned: &mut bool, log: &fmu_export::Log, message: &str) {
     }
 }
 
-/// An attitude quaternion input `(w, x, y, z)` at `vr`, normalized. A zero quaternion — what a
-/// master that starts every connector at 0 sends on its first step (ARCHITECTURE.md §4.8) — reads
-/// as the identity with one warning per instance (`warned` remembers it).
+/// A quaternion input `(w, x, y, z)`, normalized. A zero quaternion — what a master that
+/// starts every connector at 0 sends on its first step (ARCHITECTURE.md §4.8) — reads as the
+/// identity with one warning per instance naming the input (`warned` remembers it).
 pub fn attitude_input(
     v: &Values,
-    vr: Vr,
+    input: fmu_export::declare::Var,
     warned: &mut bool,
     log: &fmu_export::Log,
 ) -> nalgebra::UnitQuaternion<f64> {
-    let [w, x, y, z] = v.array::<4>(vr);
-    let q = nalgebra::Quaternion::new(w, x, y, z);
-    if q.norm() > 1e-9 {
-        nalgebra::UnitQuaternion::from_quaternion(q)
+    if let Some(q) = quaternion_of(v, input) {
+        q
     } else {
         if !*warned {
-            log.warning("input 'attitude' is the zero quaternion; using the identity attitude");
+            log.warning(&format!(
+                "input '{}' is the zero quaternion; using the identity attitude",
+                input.name
+            ));
             *warned = true;
         }
         nalgebra::UnitQuaternion::identity()
     }
+}
+
+/// A quaternion state's start value must not be the zero quaternion (it has no attitude to
+/// normalize to): the error names the variable.
+pub fn nonzero_quaternion_start(v: &Values, state: fmu_export::declare::Var) -> Result<(), Error> {
+    let q = v.array::<4>(state);
+    if q.iter().map(|x| x * x).sum::<f64>() < 1e-12 {
+        return Err(Error::new(format!(
+            "start value of '{}' is the zero quaternion: give a unit quaternion (w, x, y, z)",
+            state.name
+        )));
+    }
+    Ok(())
+}
+
+/// The quaternion input `(w, x, y, z)` normalized, on f64 or dual numbers (its normalization
+/// differentiated too); `None` for the zero quaternion, which [`attitude_input`] reads as the
+/// identity with a warning.
+pub fn quaternion_of<S: fmu_export::Store>(
+    v: &S,
+    input: fmu_export::declare::Var,
+) -> Option<nalgebra::UnitQuaternion<S::Scalar>> {
+    use num_dual::DualStruct;
+    let [w, x, y, z] = v.array::<4>(input);
+    let q = nalgebra::Quaternion::new(w, x, y, z);
+    (q.norm().re() > 1e-9).then(|| nalgebra::UnitQuaternion::from_quaternion(q))
 }
 
 /// The annular-wing vehicle of Gill & D'Andrea (2020) as its units read it: the `vehicle`
@@ -537,14 +709,14 @@ pub mod annular {
         }
     }
 
-    /// The vehicle at `vehicle_vr` with the air density at `air_density_vr`, validated.
+    /// The vehicle selected at `vehicle` with the air density at `air_density`, validated.
     pub fn vehicle_in_air(
         v: &Values,
-        vehicle_vr: Vr,
-        air_density_vr: Vr,
+        vehicle: impl Place,
+        air_density: impl Place,
     ) -> Result<AnnularParams, Error> {
-        let mut p = vehicle(v.integer(vehicle_vr))?;
-        p.air_density = v.real(air_density_vr);
+        let mut p = self::vehicle(v.integer(vehicle))?;
+        p.air_density = v.real(air_density);
         p.validate().map_err(param_error)?;
         Ok(p)
     }

@@ -30,6 +30,7 @@
 pub mod compare;
 pub mod error;
 pub mod fmu;
+pub mod linearize;
 pub mod logging;
 pub mod master;
 pub mod me;

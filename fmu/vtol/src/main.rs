@@ -39,6 +39,27 @@ enum Command {
     /// Optimize a trajectory plan (.toml, problem (48) of Lu et al. per segment); writes the
     /// trajectory file and prints per segment time, iterations, cost and bound violations.
     Plan(PlanArgs),
+    /// Linearize an FMU (.fmu) or a system (.ssd / .ssp) at an operating point with the FMUs'
+    /// exact directional derivatives; writes A/B/C/D.csv, eigenvalues.csv and
+    /// linearization.json, and prints the modes.
+    Linearize(LinearizeArgs),
+}
+
+#[derive(Args)]
+struct LinearizeArgs {
+    /// The .fmu file, or a system .ssd / .ssp.
+    target: PathBuf,
+    /// Operating point: hover, level:<airspeed m/s> (tail-sitter trims), annular-hover, or a
+    /// .json / .toml file of start values by name [default: the start values as they are].
+    #[arg(long, value_parser = parse_at)]
+    at: Option<vtol::linearize::OperatingPoint>,
+    /// Start value variable=value (component.variable for a system; repeatable; applied after
+    /// the operating point).
+    #[arg(long = "set", value_name = "NAME=VALUE", value_parser = parse_set)]
+    set: Vec<(String, Value)>,
+    /// Output directory [default: out/<name>_linearization].
+    #[arg(long)]
+    out: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -119,6 +140,10 @@ fn parse_set(s: &str) -> Result<(String, Value), String> {
     parse_assignment(s)
 }
 
+fn parse_at(s: &str) -> Result<vtol::linearize::OperatingPoint, String> {
+    vtol::linearize::parse_at(s).map_err(|e| e.to_string())
+}
+
 fn main() -> ExitCode {
     let cli = Cli::parse();
     vtol::logging::install();
@@ -128,7 +153,40 @@ fn main() -> ExitCode {
         Command::Me(a) => cmd_me(a),
         Command::Report(a) => cmd_report(a),
         Command::Plan(a) => cmd_plan(a),
+        Command::Linearize(a) => cmd_linearize(a),
     }
+}
+
+fn cmd_linearize(a: LinearizeArgs) -> ExitCode {
+    let options = vtol::linearize::LinearizeOptions {
+        at: a.at.unwrap_or(vtol::linearize::OperatingPoint::Defaults),
+        set: a.set,
+    };
+    let lin = match vtol::linearize::linearize(&a.target, &options) {
+        Ok(l) => l,
+        Err(e) => {
+            eprintln!("error: {e}");
+            return ExitCode::FAILURE;
+        }
+    };
+    let out = a
+        .out
+        .unwrap_or_else(|| PathBuf::from("out").join(format!("{}_linearization", lin.name)));
+    if let Err(e) = vtol::linearize::write::write_all(&lin, &out) {
+        eprintln!("error: {e}");
+        return ExitCode::FAILURE;
+    }
+    print!("{}", vtol::linearize::write::table(&lin));
+    println!(
+        "{} at {}: {} states, {} inputs, {} outputs -> {}",
+        lin.name,
+        lin.point,
+        lin.states.len(),
+        lin.inputs.len(),
+        lin.outputs.len(),
+        out.display()
+    );
+    ExitCode::SUCCESS
 }
 
 fn cmd_plan(a: PlanArgs) -> ExitCode {

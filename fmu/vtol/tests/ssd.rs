@@ -551,7 +551,7 @@ fn shipped_systems() -> Vec<PathBuf> {
         .filter(|p| p.extension().is_some_and(|x| x == "ssd"))
         .collect();
     v.sort();
-    assert_eq!(v.len(), 6, "{v:?}");
+    assert_eq!(v.len(), 7, "{v:?}");
     v
 }
 

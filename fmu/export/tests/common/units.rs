@@ -2,7 +2,8 @@
 //! (continuous states and samples), and a unit whose outputs, state or evaluation can be made to
 //! fail on purpose.
 
-use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, boolean, real};
+use fmu_export::model::{boolean, real};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr};
 use serde::{Deserialize, Serialize};
 
 pub mod sampler {

@@ -15,64 +15,137 @@
 //! `K_D = diag(J_xx d_x, J_yy d_y, J_zz d_z)` with the rate-damping frequencies `d = rate_damping`
 //! (the unit table of the export layer has no N·m·s/rad); the defaults are the library's
 //! design for the white vehicle (tilt 16 rad/s, twist 4 rad/s, damping 0.8, the library cascade's).
-//!
-//! # Value references
-//! | vr | variable | causality |
-//! |---|---|---|
-//! | 0–3 | `attitude_cmd[4]` (w, x, y, z), body → NED | input |
-//! | 4–6 | `angular_velocity_ref[3]` rad/s, B_ref | input |
-//! | 7–9 | `angular_acceleration_ref[3]` rad/s², B_ref | input |
-//! | 10–13 | `attitude[4]` (w, x, y, z), estimated | input |
-//! | 14–16 | `angular_velocity[3]` rad/s, body | input |
-//! | 17–20 | `attitude_ref[4]` (w, x, y, z), reference | input |
-//! | 30–32 | `torque_cmd[3]` N·m, body | discrete output |
-//! | 33 | `tilt_error` rad | discrete output |
-//! | 34 | `twist_error` rad | discrete output |
-//! | 35 | `lyapunov` (A19), J = N·m | discrete output |
-//! | 36 | `status` (Integer: 0 ok, 1 failed, torque held) | discrete output |
-//! | 50 | `sample_period` s | parameter |
-//! | 51–53 | `inertia[3]` kg·m² | parameter |
-//! | 54–56 | `inertia_products[3]` kg·m² (Jxy, Jxz, Jyz) | parameter |
-//! | 57 | `k_tilt` N·m | parameter |
-//! | 58 | `k_twist` N·m | parameter |
-//! | 59–61 | `rate_damping[3]` 1/s | parameter |
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
-};
+use fmu_export::declare::Var;
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::{Matrix3, Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_controllers::annular::AnnularError;
+pub use vars::*;
 use vtol_controllers::annular::attitude::{AttitudeController, AttitudeInputs, AttitudeParams};
-use vtol_controllers::annular::hover_attitude;
+use vtol_controllers::annular::{AnnularError, SampleStatus, hover_attitude};
 use vtol_models::annular::AnnularParams;
-use vtol_models::limits;
-
-pub const ATTITUDE_CMD: Vr = 0;
-pub const ANGULAR_VELOCITY_REF: Vr = 4;
-pub const ANGULAR_ACCELERATION_REF: Vr = 7;
-pub const ATTITUDE: Vr = 10;
-pub const ANGULAR_VELOCITY: Vr = 14;
-pub const ATTITUDE_REF: Vr = 17;
-pub const TORQUE_CMD: Vr = 30;
-pub const TILT_ERROR: Vr = 33;
-pub const TWIST_ERROR: Vr = 34;
-pub const LYAPUNOV: Vr = 35;
-/// Integer.
-pub const STATUS: Vr = 36;
-pub const SAMPLE_PERIOD: Vr = 50;
-pub const INERTIA: Vr = 51;
-pub const INERTIA_PRODUCTS: Vr = 54;
-pub const K_TILT: Vr = 57;
-pub const K_TWIST: Vr = 58;
-pub const RATE_DAMPING: Vr = 59;
 
 /// Default sample period, s (500 Hz).
 pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
 
-const XYZ: &[&str] = &["x", "y", "z"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
+/// The unit's variables, one declaration each; value references follow the order. The hover
+/// attitude and the gains' defaults (the library's design, `default_gains()`) are set in
+/// `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, integer, real};
+    use vtol_controllers::annular::attitude::AttitudeParams;
+    use vtol_models::limits;
+
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+
+    /// Commanded attitude R_B^cmd (from annular_position_control), quaternion (w, x, y, z), body to
+    /// world NED; zero is read as the identity with a warning
+    pub const ATTITUDE_CMD: Var = real("attitude_cmd", "1")
+        .input()
+        .vector(4)
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Feed-forward body rate omega_Bref/I in the reference body frame B_ref
+    pub const ANGULAR_VELOCITY_REF: Var = real("angular_velocity_ref", "rad/s")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_VELOCITY)
+        .components(XYZ);
+    /// Feed-forward angular acceleration in the reference body frame B_ref
+    pub const ANGULAR_ACCELERATION_REF: Var = real("angular_acceleration_ref", "rad/s2")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_ACCELERATION)
+        .components(XYZ);
+    /// Estimated attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity
+    /// with a warning
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .vector(4)
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Estimated body rate omega_B/I, body frame
+    pub const ANGULAR_VELOCITY: Var = real("angular_velocity", "rad/s")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_VELOCITY)
+        .components(XYZ);
+    /// Reference attitude R_B^ref (from annular_position_control), quaternion (w, x, y, z): rotates
+    /// the reference rates into the body frame; zero means attitude_cmd (with a warning)
+    pub const ATTITUDE_REF: Var = real("attitude_ref", "1")
+        .input()
+        .vector(4)
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+
+    /// Every input: law (48) is a function of all of them.
+    const INPUTS: &[Span] = &[
+        ATTITUDE_CMD.span(),
+        ANGULAR_VELOCITY_REF.span(),
+        ANGULAR_ACCELERATION_REF.span(),
+        ATTITUDE.span(),
+        ANGULAR_VELOCITY.span(),
+        ATTITUDE_REF.span(),
+    ];
+
+    /// Commanded body torque tau^cmd of eq. (48), body frame
+    #[vr(30)]
+    pub const TORQUE_CMD: Var = real("torque_cmd", "N.m")
+        .discrete_output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(INPUTS);
+    /// Tilt angle of the error q_B^Bcmd (angle between the actual and commanded thrust axes),
+    /// Appendix B
+    pub const TILT_ERROR: Var = real("tilt_error", "rad")
+        .discrete_output()
+        .display_unit("deg")
+        .depends_on(INPUTS);
+    /// Signed twist angle of the error about k_B, Appendix B
+    pub const TWIST_ERROR: Var = real("twist_error", "rad")
+        .discrete_output()
+        .display_unit("deg")
+        .depends_on(INPUTS);
+    /// Lyapunov function V of (A19), an energy (J = N.m)
+    pub const LYAPUNOV: Var = real("lyapunov", "N.m").discrete_output().depends_on(INPUTS);
+    /// 0 ok; 1 the law failed (a non-unit or overflowing input): torque held
+    pub const STATUS: Var = integer("status", 0).discrete_output().depends_on(INPUTS);
+    /// Sample period (500 Hz); must be > 0
+    #[vr(50)]
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .start(super::DEFAULT_SAMPLE_PERIOD)
+        .range(&limits::SAMPLE_PERIOD);
+    /// Principal moments of inertia J of the feed-forward (white vehicle, estimated)
+    pub const INERTIA: Var = real("inertia", "kg.m2")
+        .parameter()
+        .vector(3)
+        .range(&limits::INERTIA)
+        .components(&["Jxx", "Jyy", "Jzz"]);
+    /// Products of inertia (J symmetric positive definite)
+    pub const INERTIA_PRODUCTS: Var = real("inertia_products", "kg.m2")
+        .parameter()
+        .vector(3)
+        .range(&limits::INERTIA_PRODUCT)
+        .components(&["Jxy", "Jxz", "Jyz"]);
+    /// Tilt gain k_p,tilt of (48); must be > 0
+    pub const K_TILT: Var = real("k_tilt", "N.m")
+        .parameter()
+        .range(&AttitudeParams::GAIN);
+    /// Twist gain k_p,psi of (48); must be > 0
+    pub const K_TWIST: Var = real("k_twist", "N.m")
+        .parameter()
+        .range(&AttitudeParams::GAIN);
+    /// Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta
+    /// omega: tilt 16 rad/s, twist 4 rad/s, zeta 0.8); must be > 0
+    pub const RATE_DAMPING: Var = real("rate_damping", "1/s")
+        .parameter()
+        .vector(3)
+        .range(&AttitudeParams::RATE_DAMPING)
+        .components(XYZ);
+}
 
 /// The library's default design for the white vehicle and its rate-damping frequencies
 /// `K_D,ii / J_ii`.
@@ -113,8 +186,8 @@ fn lib_error(e: &AnnularError) -> Error {
 }
 
 /// A quaternion input, `None` if it is (near) zero.
-fn quat_input(v: &Values, vr: Vr) -> Option<UnitQuaternion<f64>> {
-    let [w, x, y, z] = v.array::<4>(vr);
+fn quat_input(v: &Values, input: Var) -> Option<UnitQuaternion<f64>> {
+    let [w, x, y, z] = v.array::<4>(input);
     let q = Quaternion::new(w, x, y, z);
     (q.norm() > 1e-9).then(|| UnitQuaternion::from_quaternion(q))
 }
@@ -136,33 +209,18 @@ impl Unit for AttitudeControl {
         let hq = hover_attitude(0.0);
         let hq = hq.quaternion();
         let hover = [hq.w, hq.i, hq.j, hq.k];
-        let inputs: Vec<Vr> = (ATTITUDE_CMD..ATTITUDE_REF + 4).collect();
-        let out = |name: &str, vr: Vr, unit: &'static str| {
-            real(name, vr, unit)
-                .discrete_output()
-                .depends_on(inputs.clone())
-        };
         ModelInfo::new(
             "annular_attitude_control",
             "Annular-wing tilt-prioritized attitude control (Gill & D'Andrea 2020, eq. (48), Appendix B tilt-twist decomposition); sampled, body k_B = thrust axis",
         )
-        .var(real("attitude_cmd", ATTITUDE_CMD, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Commanded attitude R_B^cmd (from annular_position_control), quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
-        .var(real("angular_velocity_ref", ANGULAR_VELOCITY_REF, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Feed-forward body rate omega_Bref/I in the reference body frame B_ref"))
-        .var(real("angular_acceleration_ref", ANGULAR_ACCELERATION_REF, "rad/s2").input().vector(3).range(&limits::ANGULAR_ACCELERATION).components(XYZ).describe("Feed-forward angular acceleration in the reference body frame B_ref"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Estimated attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Estimated body rate omega_B/I, body frame"))
-        .var(real("attitude_ref", ATTITUDE_REF, "1").input().starts(&hover).range(&limits::QUATERNION).components(WXYZ).describe("Reference attitude R_B^ref (from annular_position_control), quaternion (w, x, y, z): rotates the reference rates into the body frame; zero means attitude_cmd (with a warning)"))
-        .var(out("torque_cmd", TORQUE_CMD, "N.m").vector(3).components(XYZ).describe("Commanded body torque tau^cmd of eq. (48), body frame"))
-        .var(out("tilt_error", TILT_ERROR, "rad").display_unit("deg").describe("Tilt angle of the error q_B^Bcmd (angle between the actual and commanded thrust axes), Appendix B"))
-        .var(out("twist_error", TWIST_ERROR, "rad").display_unit("deg").describe("Signed twist angle of the error about k_B, Appendix B"))
-        .var(out("lyapunov", LYAPUNOV, "N.m").describe("Lyapunov function V of (A19), an energy (J = N.m)"))
-        .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs.clone()).describe("0 ok; 1 the law failed (a non-unit or overflowing input): torque held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz); must be > 0"))
-        .var(real("inertia", INERTIA, "kg.m2").parameter().starts(&[p.inertia[(0, 0)], p.inertia[(1, 1)], p.inertia[(2, 2)]]).range(&limits::INERTIA).components(&["Jxx", "Jyy", "Jzz"]).describe("Principal moments of inertia J of the feed-forward (white vehicle, estimated)"))
-        .var(real("inertia_products", INERTIA_PRODUCTS, "kg.m2").parameter().vector(3).range(&limits::INERTIA_PRODUCT).components(&["Jxy", "Jxz", "Jyz"]).describe("Products of inertia (J symmetric positive definite)"))
-        .var(real("k_tilt", K_TILT, "N.m").parameter().start(p.k_tilt).range(&AttitudeParams::GAIN).describe("Tilt gain k_p,tilt of (48); must be > 0"))
-        .var(real("k_twist", K_TWIST, "N.m").parameter().start(p.k_twist).range(&AttitudeParams::GAIN).describe("Twist gain k_p,psi of (48); must be > 0"))
-        .var(real("rate_damping", RATE_DAMPING, "1/s").parameter().starts(&d).range(&AttitudeParams::RATE_DAMPING).components(XYZ).describe("Rate-damping frequencies: K_D = diag(Jxx d_x, Jyy d_y, Jzz d_z) of (48) (default 2 zeta omega: tilt 16 rad/s, twist 4 rad/s, zeta 0.8); must be > 0"))
+        .vars(VARIABLES)
+        .set_starts(ATTITUDE_CMD, &hover)
+        .set_starts(ATTITUDE, &hover)
+        .set_starts(ATTITUDE_REF, &hover)
+        .set_starts(INERTIA, &[0, 1, 2].map(|i| p.inertia[(i, i)]))
+        .set_start(K_TILT, p.k_tilt)
+        .set_start(K_TWIST, p.k_twist)
+        .set_starts(RATE_DAMPING, &d)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -231,7 +289,7 @@ impl AttitudeControl {
                 v.set_real(TILT_ERROR, o.decomposition.tilt_angle());
                 v.set_real(TWIST_ERROR, o.decomposition.twist_angle());
                 v.set_real(LYAPUNOV, o.lyapunov);
-                v.set_integer(STATUS, 0);
+                v.set_integer(STATUS, SampleStatus::Ok as i32);
             }
             Err(e) => {
                 unit_params::warn_once(
@@ -239,7 +297,7 @@ impl AttitudeControl {
                     log,
                     &format!("attitude law at t = {t} s: {e}; holding the last torque"),
                 );
-                v.set_integer(STATUS, 1);
+                v.set_integer(STATUS, SampleStatus::Failed as i32);
             }
         }
     }

@@ -15,73 +15,129 @@
 //! equal SI unit N·m/A) and the integral time `integral_time = k_p / k_i` (s). The defaults
 //! are the library's design for the white vehicle (120 rad/s speed bandwidth, the integral
 //! zero cancelling the motor pole at hover).
-//!
-//! # Value references
-//! | vr | variable | causality |
-//! |---|---|---|
-//! | 0–3 | `rotor_speed_cmd[4]` rad/s | input |
-//! | 4–7 | `rotor_speed[4]` rad/s, measured | input |
-//! | 8–10 | `velocity[3]` m/s, NED | input |
-//! | 11–14 | `attitude[4]` (w, x, y, z), body → NED | input |
-//! | 20–23 | `motor_voltage[4]` V | discrete output |
-//! | 24–27 | `feedforward_voltage[4]` V | discrete output |
-//! | 28 | `saturated` (Boolean: a voltage was clamped) | discrete output |
-//! | 29 | `status` (Integer: 0 ok, 1 failed, held) | discrete output |
-//! | 50 | `sample_period` s | parameter |
-//! | 51 | `vehicle` (Integer: 0 white, 1 blue) | parameter |
-//! | 52 | `kp` V·s/rad (= N·m/A) | parameter |
-//! | 53 | `integral_time` s | parameter |
-//! | 54 | `motor_constant` N·m/A | parameter |
-//! | 55 | `motor_resistance` Ω | parameter |
-//! | 56 | `supply_voltage` V | parameter |
-//! | 57 | `air_density` kg/m³ | parameter |
-//! | 60 | `back_emf_feedforward` (Boolean) | parameter |
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, boolean, export_fmi2, integer,
-    real,
-};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_controllers::annular::AnnularError;
-use vtol_controllers::annular::hover_attitude;
+pub use vars::*;
 use vtol_controllers::annular::motor::{MotorController, MotorGains, MotorInputs};
+use vtol_controllers::annular::{AnnularError, SampleStatus, hover_attitude};
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient, steady_state_voltage};
-use vtol_models::limits;
-
-pub const ROTOR_SPEED_CMD: Vr = 0;
-pub const ROTOR_SPEED: Vr = 4;
-pub const VELOCITY: Vr = 8;
-pub const ATTITUDE: Vr = 11;
-pub const MOTOR_VOLTAGE: Vr = 20;
-pub const FEEDFORWARD_VOLTAGE: Vr = 24;
-/// Boolean.
-pub const SATURATED: Vr = 28;
-/// Integer.
-pub const STATUS: Vr = 29;
-pub const SAMPLE_PERIOD: Vr = 50;
-/// Integer.
-pub const VEHICLE: Vr = 51;
-pub const KP: Vr = 52;
-pub const INTEGRAL_TIME: Vr = 53;
-pub const MOTOR_CONSTANT: Vr = 54;
-pub const MOTOR_RESISTANCE: Vr = 55;
-pub const SUPPLY_VOLTAGE: Vr = 56;
-pub const AIR_DENSITY: Vr = 57;
-/// Boolean.
-pub const BACK_EMF_FEEDFORWARD: Vr = 60;
 
 /// Default sample period, s (1 kHz).
 pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.001;
 
-const NED: &[&str] = &["north", "east", "down"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
-const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+/// The unit's variables, one declaration each; value references follow the order. The hover
+/// speeds, voltages and attitude, the vehicle's motor constants and the gains' defaults (the
+/// library's design) are set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, boolean, integer, real};
+    use vtol_controllers::annular::motor::MotorGains;
+    use vtol_models::limits;
 
-/// Range of `integral_time`, s: > 0 (k_i = kp / integral_time), so that with `kp` ≤ 1000
-/// k_i stays within `MotorGains::KI`.
-const INTEGRAL_TIME_RANGE: limits::Range = 1e-6..=1e3;
+    const NED: &[&str] = &["north", "east", "down"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+
+    /// Range of `integral_time`, s: > 0 (k_i = kp / integral_time), so that with `kp` ≤ 1000
+    /// k_i stays within `MotorGains::KI`.
+    const INTEGRAL_TIME_RANGE: limits::Range = 1e-6..=1e3;
+
+    /// Commanded rotor speed magnitudes Omega^cmd (from annular_inner_allocation) (default: hover)
+    pub const ROTOR_SPEED_CMD: Var = real("rotor_speed_cmd", "rad/s")
+        .input()
+        .vector(4)
+        .range(&limits::SIGNED_ROTOR_SPEED)
+        .components(ROTORS);
+    /// Measured rotor speed magnitudes (default: hover)
+    pub const ROTOR_SPEED: Var = real("rotor_speed", "rad/s")
+        .input()
+        .vector(4)
+        .range(&limits::SIGNED_ROTOR_SPEED)
+        .components(ROTORS);
+    /// Velocity relative to the air for the feed-forward inflow, world NED:
+    /// annular_position_control.air_velocity_ref (v_ref - wind estimate), the reference velocity
+    /// (paper) or the estimate; v_A = -R^T velocity
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Attitude for the feed-forward inflow, quaternion (w, x, y, z), body to world NED: the
+    /// commanded attitude (paper) or the estimate; zero is read as the identity with a warning
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .vector(4)
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+
+    /// Every input: eq. (69) is a function of all of them.
+    const INPUTS: &[Span] = &[
+        ROTOR_SPEED_CMD.span(),
+        ROTOR_SPEED.span(),
+        VELOCITY.span(),
+        ATTITUDE.span(),
+    ];
+
+    /// Motor voltage command u_i of eq. (69), in [0, supply_voltage]
+    #[vr(20)]
+    pub const MOTOR_VOLTAGE: Var = real("motor_voltage", "V")
+        .discrete_output()
+        .vector(4)
+        .components(ROTORS)
+        .depends_on(INPUTS);
+    /// Feed-forward part of the voltage, K_m Omega^cmd + (R_m/K_m) Q (back-EMF term if
+    /// back_emf_feedforward)
+    pub const FEEDFORWARD_VOLTAGE: Var = real("feedforward_voltage", "V")
+        .discrete_output()
+        .vector(4)
+        .components(ROTORS)
+        .depends_on(INPUTS);
+    /// A voltage was clamped to [0, supply_voltage] at the last sample (its integrator frozen if
+    /// winding up)
+    pub const SATURATED: Var = boolean("saturated", false)
+        .discrete_output()
+        .depends_on(INPUTS);
+    /// 0 ok; 1 the sample failed (inputs so large that (69) overflows): voltages held
+    pub const STATUS: Var = integer("status", 0).discrete_output().depends_on(INPUTS);
+    /// Sample period (1 kHz); must be > 0
+    #[vr(50)]
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .start(super::DEFAULT_SAMPLE_PERIOD)
+        .range(&limits::SAMPLE_PERIOD);
+    /// Vehicle model of the feed-forward (propeller torque, Table 3): 0 = white, 1 = blue
+    pub const VEHICLE: Var = integer("vehicle", 0).min(0.0).max(1.0);
+    /// Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 120 rad/s speed
+    /// bandwidth, white vehicle)
+    pub const KP: Var = real("kp", "N.m/A").parameter().range(&MotorGains::KP);
+    /// Integral time k_p/k_i of eq. (69): k_i = kp / integral_time, V/rad (default: the motor time
+    /// constant at hover, cancelling its pole); must be > 0
+    pub const INTEGRAL_TIME: Var = real("integral_time", "s")
+        .parameter()
+        .range(&INTEGRAL_TIME_RANGE);
+    /// Motor constant K_m of the feed-forward (= V.s/rad); must be > 0
+    pub const MOTOR_CONSTANT: Var = real("motor_constant", "N.m/A")
+        .parameter()
+        .range(&limits::MOTOR_CONSTANT);
+    /// Motor resistance R_m of the feed-forward; must be > 0
+    pub const MOTOR_RESISTANCE: Var = real("motor_resistance", "Ohm")
+        .parameter()
+        .range(&limits::MOTOR_RESISTANCE);
+    /// Upper voltage limit (battery); must be > 0
+    pub const SUPPLY_VOLTAGE: Var = real("supply_voltage", "V")
+        .parameter()
+        .range(&limits::SUPPLY_VOLTAGE);
+    /// Air density rho of the feed-forward drag torque; must be > 0
+    pub const AIR_DENSITY: Var = real("air_density", "kg/m3")
+        .parameter()
+        .range(&limits::AIR_DENSITY);
+    /// Include the back-EMF K_m Omega^cmd in the feed-forward (the exact steady state of eq. (9));
+    /// false = eq. (69) literally
+    #[vr(60)]
+    pub const BACK_EMF_FEEDFORWARD: Var = boolean("back_emf_feedforward", false);
+}
 
 /// The controller's vehicle model from the FMU parameters.
 pub fn vehicle_params(v: &Values) -> Result<AnnularParams, Error> {
@@ -139,28 +195,23 @@ impl Unit for MotorControl {
         let u_h = steady_state_voltage(&p, w_h, Vector3::zeros());
         let hq = hover_attitude(0.0);
         let hq = hq.quaternion();
-        let inputs: Vec<Vr> = (ROTOR_SPEED_CMD..ATTITUDE + 4).collect();
         ModelInfo::new(
             "annular_motor_control",
             "Annular-wing motor speed control (Gill & D'Andrea 2020, sec. 3.7, eq. (69)): PI plus feed-forward per rotor, voltage clamped to the supply; sampled",
         )
-        .var(real("rotor_speed_cmd", ROTOR_SPEED_CMD, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Commanded rotor speed magnitudes Omega^cmd (from annular_inner_allocation) (default: hover)"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Measured rotor speed magnitudes (default: hover)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Velocity relative to the air for the feed-forward inflow, world NED: annular_position_control.air_velocity_ref (v_ref - wind estimate), the reference velocity (paper) or the estimate; v_A = -R^T velocity"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude for the feed-forward inflow, quaternion (w, x, y, z), body to world NED: the commanded attitude (paper) or the estimate; zero is read as the identity with a warning"))
-        .var(real("motor_voltage", MOTOR_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Motor voltage command u_i of eq. (69), in [0, supply_voltage]"))
-        .var(real("feedforward_voltage", FEEDFORWARD_VOLTAGE, "V").discrete_output().starts(&[u_h; 4]).components(ROTORS).depends_on(inputs.clone()).describe("Feed-forward part of the voltage, K_m Omega^cmd + (R_m/K_m) Q (back-EMF term if back_emf_feedforward)"))
-        .var(boolean("saturated", SATURATED, false).discrete_output().depends_on(inputs.clone()).describe("A voltage was clamped to [0, supply_voltage] at the last sample (its integrator frozen if winding up)"))
-        .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs).describe("0 ok; 1 the sample failed (inputs so large that (69) overflows): voltages held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (1 kHz); must be > 0"))
-        .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the feed-forward (propeller torque, Table 3): 0 = white, 1 = blue"))
-        .var(real("kp", KP, "N.m/A").parameter().start(g.kp).range(&MotorGains::KP).describe("Proportional gain k_p,Omega of eq. (69), V.s/rad (= N.m/A) (default: 120 rad/s speed bandwidth, white vehicle)"))
-        .var(real("integral_time", INTEGRAL_TIME, "s").parameter().start(g.kp / g.ki).range(&INTEGRAL_TIME_RANGE).describe("Integral time k_p/k_i of eq. (69): k_i = kp / integral_time, V/rad (default: the motor time constant at hover, cancelling its pole); must be > 0"))
-        .var(real("motor_constant", MOTOR_CONSTANT, "N.m/A").parameter().start(p.motor_constant).range(&limits::MOTOR_CONSTANT).describe("Motor constant K_m of the feed-forward (= V.s/rad); must be > 0"))
-        .var(real("motor_resistance", MOTOR_RESISTANCE, "Ohm").parameter().start(p.motor_resistance).range(&limits::MOTOR_RESISTANCE).describe("Motor resistance R_m of the feed-forward; must be > 0"))
-        .var(real("supply_voltage", SUPPLY_VOLTAGE, "V").parameter().start(p.supply_voltage).range(&limits::SUPPLY_VOLTAGE).describe("Upper voltage limit (battery); must be > 0"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the feed-forward drag torque; must be > 0"))
-        .var(boolean("back_emf_feedforward", BACK_EMF_FEEDFORWARD, g.back_emf_feedforward).describe("Include the back-EMF K_m Omega^cmd in the feed-forward (the exact steady state of eq. (9)); false = eq. (69) literally"))
+        .vars(VARIABLES)
+        .set_starts(ROTOR_SPEED_CMD, &[w_h; 4])
+        .set_starts(ROTOR_SPEED, &[w_h; 4])
+        .set_starts(ATTITUDE, &[hq.w, hq.i, hq.j, hq.k])
+        .set_starts(MOTOR_VOLTAGE, &[u_h; 4])
+        .set_starts(FEEDFORWARD_VOLTAGE, &[u_h; 4])
+        .set_start(KP, g.kp)
+        .set_start(INTEGRAL_TIME, g.kp / g.ki)
+        .set_start(MOTOR_CONSTANT, p.motor_constant)
+        .set_start(MOTOR_RESISTANCE, p.motor_resistance)
+        .set_start(SUPPLY_VOLTAGE, p.supply_voltage)
+        .set_start(AIR_DENSITY, p.air_density)
+        .set_start(BACK_EMF_FEEDFORWARD, if g.back_emf_feedforward { 1.0 } else { 0.0 })
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -199,16 +250,12 @@ impl MotorControl {
                 v.set_array(MOTOR_VOLTAGE, o.voltage.as_slice());
                 v.set_array(FEEDFORWARD_VOLTAGE, o.feedforward.as_slice());
                 v.set_boolean(SATURATED, o.saturated.iter().any(|&s| s));
-                v.set_integer(STATUS, 0);
+                v.set_integer(STATUS, SampleStatus::Ok as i32);
             }
             Err(e) => {
-                if !self.warned_failed {
-                    log.warning(&format!(
-                        "motor control at t = {t} s: {e}; holding the last voltages (reported once)"
-                    ));
-                    self.warned_failed = true;
-                }
-                v.set_integer(STATUS, 1);
+                let message = format!("motor control at t = {t} s: {e}; holding the last voltages");
+                unit_params::warn_once(&mut self.warned_failed, log, &message);
+                v.set_integer(STATUS, SampleStatus::Failed as i32);
             }
         }
     }

@@ -8,87 +8,186 @@
 //! sets the inflow; `rotor_torque` is each rotor's drag torque, the load of the motor equation
 //! (9) in `annular_dynamics`. By default every rotor sees the body's air velocity
 //! (approximation (10), the paper's model); `exact_rotor_inflow` adds `−ω × p_{P_i/B}`.
-//!
-//! # Value references
-//! | vr | variable | causality |
-//! |---|---|---|
-//! | 0–3 | `rotor_speed[4]` rad/s | input |
-//! | 4–6 | `velocity[3]` m/s, NED | input |
-//! | 7–10 | `attitude[4]` (w, x, y, z) | input |
-//! | 11–13 | `angular_velocity[3]` rad/s, body | input |
-//! | 14–16 | `wind[3]` m/s, NED | input |
-//! | 20–22 | `force[3]` N, body | output |
-//! | 23–25 | `moment[3]` N·m, body, about the CM | output |
-//! | 26–29 | `thrust[4]` N | output |
-//! | 30–33 | `rotor_torque[4]` N·m | output |
-//! | 40 | `air_density` kg/m³ | parameter |
-//! | 41 | `prop_radius` m | parameter |
-//! | 42–53 | `rotor_position[4,3]` m, body (row = rotor) | parameter |
-//! | 54–57 | `rotor_spin[4]` ±1 | parameter |
-//! | 60–71 | `propeller.*` (the 12 constants of Table 3) | parameter |
-//! | 80 | `exact_rotor_inflow` (Boolean) | parameter |
 
-use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, boolean, export_fmi2, real};
-use nalgebra::Vector3;
+use fmu_export::{DualValues, Error, Log, ModelInfo, Setup, Store, Unit, Values, export_fmi2};
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_models::annular::{
-    AnnularParams, PropellerCoefficients, hover_thrust_coefficient, rotor_loads,
-};
-use vtol_models::limits;
+pub use vars::*;
+use vtol_models::annular::propeller::rotor_loads_generic;
+use vtol_models::annular::{AnnularParams, PropellerCoefficients, hover_thrust_coefficient};
 
-pub const ROTOR_SPEED: Vr = 0;
-pub const VELOCITY: Vr = 4;
-pub const ATTITUDE: Vr = 7;
-pub const ANGULAR_VELOCITY: Vr = 11;
-pub const WIND: Vr = 14;
-pub const FORCE: Vr = 20;
-pub const MOMENT: Vr = 23;
-pub const THRUST: Vr = 26;
-pub const ROTOR_TORQUE: Vr = 30;
-pub const AIR_DENSITY: Vr = 40;
-pub const PROP_RADIUS: Vr = 41;
-pub const ROTOR_POSITION: Vr = 42;
-pub const ROTOR_SPIN: Vr = 54;
-/// `propeller.<field>` at `PROPELLER + i`, in the order of [`PROPELLER_FIELDS`].
-pub const PROPELLER: Vr = 60;
-/// Boolean.
-pub const EXACT_ROTOR_INFLOW: Vr = 80;
+/// The unit's variables, one declaration each; value references follow the order. The hover
+/// rotor speed and the white vehicle's parameters (rotor layout, Table 3 constants) are set in
+/// `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, boolean, real};
+    use vtol_models::limits;
 
-const XYZ: &[&str] = &["x", "y", "z"];
-const NED: &[&str] = &["north", "east", "down"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
-const ROTORS: [&str; 4] = ["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const NED: &[&str] = &["north", "east", "down"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
 
-/// The fields of `PropellerCoefficients` (Table 3, eq. (28)–(33)) with their descriptions.
-pub const PROPELLER_FIELDS: [(&str, &str); 12] = [
-    (
-        "thrust_0",
-        "c_PT,0 of eq. (28): static thrust coefficient (must be > 0)",
-    ),
-    ("thrust_lambda", "c_PT,lambda_c of eq. (28)"),
-    ("thrust_mu2", "c_PT,mu^2 of eq. (28)"),
-    ("thrust_lambda2", "c_PT,lambda_c^2 of eq. (28)"),
-    ("h_force_mu", "c_PH,mu of eq. (29): H-force"),
-    (
-        "torque_0",
-        "c_PQ,0 of eq. (33): static rotor-torque coefficient (must be > 0)",
-    ),
-    ("torque_lambda", "c_PQ,lambda_c of eq. (33)"),
-    ("torque_mu2", "c_PQ,mu^2 of eq. (33)"),
-    ("torque_lambda2", "c_PQ,lambda_c^2 of eq. (33)"),
-    ("roll_mu", "c_PR,mu of eq. (31): rolling moment"),
-    ("pitch_mu", "c_PP,mu of eq. (32): pitching moment"),
-    (
-        "pitch_lambda_mu",
-        "c_PP,lambda_c mu of eq. (32) (not in Table 3: 0)",
-    ),
-];
+    /// A constant of Table 3, normalised.
+    const fn coefficient(name: &'static str, range: &limits::Range) -> Var {
+        real(name, "1").parameter().range(range)
+    }
 
-/// The static coefficients of [`PROPELLER_FIELDS`], which must be > 0.
-const STATIC_FIELDS: [&str; 2] = ["thrust_0", "torque_0"];
+    /// Rotor speed magnitude |Omega_i| (direction: rotor_spin; default: hover)
+    pub const ROTOR_SPEED: Var = real("rotor_speed", "rad/s")
+        .input()
+        .vector(4)
+        .range(&limits::SIGNED_ROTOR_SPEED)
+        .components(ROTORS)
+        .display_unit("rpm");
+    /// Vehicle velocity v_B/I, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero
+    /// quaternion is read as the identity with a warning
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[0.0, 1.0, 0.0, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Body angular velocity; used only with exact_rotor_inflow (v_A/Pi = v_A/B - omega x p_Pi)
+    pub const ANGULAR_VELOCITY: Var = real("angular_velocity", "rad/s")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_VELOCITY)
+        .components(XYZ);
+    /// Wind (velocity of the air), world NED; v_A/B^B = R^T (wind - v), eq. (1)
+    pub const WIND: Var = real("wind", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
 
-/// The constants as the array of [`PROPELLER_FIELDS`].
+    /// Every input: the totals depend on all of them.
+    const INPUTS: &[Span] = &[
+        ROTOR_SPEED.span(),
+        VELOCITY.span(),
+        ATTITUDE.span(),
+        ANGULAR_VELOCITY.span(),
+        WIND.span(),
+    ];
+    /// The flow inputs: each rotor's loads depend on them and on its own speed.
+    const FLOW: &[Span] = &[
+        VELOCITY.span(),
+        ATTITUDE.span(),
+        ANGULAR_VELOCITY.span(),
+        WIND.span(),
+    ];
+
+    /// Total propeller force sum F_P^B, eq. (26), body frame
+    #[vr(20)]
+    pub const FORCE: Var = real("force", "N")
+        .output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(INPUTS);
+    /// Total propeller moment about the centre of mass, sum [M_P^B + p_Pi x F_P^B], eq. (27) and
+    /// (8), body frame (includes the rotor torques M_PQ)
+    pub const MOMENT: Var = real("moment", "N.m")
+        .output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(INPUTS);
+    /// Thrust F_PT of each rotor along k_B, eq. (28)
+    pub const THRUST: Var = real("thrust", "N")
+        .output()
+        .vector(4)
+        .components(ROTORS)
+        .depends_on(FLOW)
+        .depends_on_each(&[ROTOR_SPEED.span()]);
+    /// Aerodynamic drag torque Q = |M_PQ| of each rotor, eq. (33), opposing its rotation
+    /// (negative = windmilling); the load of eq. (9) in annular_dynamics
+    pub const ROTOR_TORQUE: Var = real("rotor_torque", "N.m")
+        .output()
+        .vector(4)
+        .components(ROTORS)
+        .depends_on(FLOW)
+        .depends_on_each(&[ROTOR_SPEED.span()]);
+    /// Air density rho (ISA sea level 1.225); must be > 0
+    #[vr(40)]
+    pub const AIR_DENSITY: Var = real("air_density", "kg/m3")
+        .parameter()
+        .range(&limits::AIR_DENSITY);
+    /// Propeller radius R (8x4.5 in: 0.1016 m); must be > 0
+    pub const PROP_RADIUS: Var = real("prop_radius", "m").parameter().range(&limits::LENGTH);
+    /// Rotor hub positions p_Pi/B from the centre of mass, body frame (row = rotor; arm length and
+    /// height estimated, models/src/annular/params.rs)
+    pub const ROTOR_POSITION: Var = real("rotor_position", "m")
+        .parameter()
+        .matrix(4, 3)
+        .range(&limits::OFFSET)
+        .components(XYZ);
+    /// Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must
+    /// match annular_dynamics)
+    pub const ROTOR_SPIN: Var = real("rotor_spin", "1")
+        .parameter()
+        .vector(4)
+        .min(-1.0)
+        .max(1.0)
+        .components(ROTORS);
+    /// c_PT,0 of eq. (28): static thrust coefficient (must be > 0) (Table 3; eq. (28)-(33)
+    /// normalised by rho pi R^2 (Omega R)^2 / 2)
+    #[vr(60)]
+    pub const PROPELLER_THRUST_0: Var =
+        coefficient("propeller.thrust_0", &limits::STATIC_ROTOR_COEFFICIENT);
+    /// c_PT,lambda_c of eq. (28) (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_THRUST_LAMBDA: Var =
+        coefficient("propeller.thrust_lambda", &limits::ROTOR_COEFFICIENT);
+    /// c_PT,mu^2 of eq. (28) (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_THRUST_MU2: Var =
+        coefficient("propeller.thrust_mu2", &limits::ROTOR_COEFFICIENT);
+    /// c_PT,lambda_c^2 of eq. (28) (Table 3; eq. (28)-(33) normalised by rho pi R^2
+    /// (Omega R)^2 / 2)
+    pub const PROPELLER_THRUST_LAMBDA2: Var =
+        coefficient("propeller.thrust_lambda2", &limits::ROTOR_COEFFICIENT);
+    /// c_PH,mu of eq. (29): H-force (Table 3; eq. (28)-(33) normalised by rho pi R^2
+    /// (Omega R)^2 / 2)
+    pub const PROPELLER_H_FORCE_MU: Var =
+        coefficient("propeller.h_force_mu", &limits::ROTOR_COEFFICIENT);
+    /// c_PQ,0 of eq. (33): static rotor-torque coefficient (must be > 0) (Table 3; eq. (28)-(33)
+    /// normalised by rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_TORQUE_0: Var =
+        coefficient("propeller.torque_0", &limits::STATIC_ROTOR_COEFFICIENT);
+    /// c_PQ,lambda_c of eq. (33) (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_TORQUE_LAMBDA: Var =
+        coefficient("propeller.torque_lambda", &limits::ROTOR_COEFFICIENT);
+    /// c_PQ,mu^2 of eq. (33) (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_TORQUE_MU2: Var =
+        coefficient("propeller.torque_mu2", &limits::ROTOR_COEFFICIENT);
+    /// c_PQ,lambda_c^2 of eq. (33) (Table 3; eq. (28)-(33) normalised by rho pi R^2
+    /// (Omega R)^2 / 2)
+    pub const PROPELLER_TORQUE_LAMBDA2: Var =
+        coefficient("propeller.torque_lambda2", &limits::ROTOR_COEFFICIENT);
+    /// c_PR,mu of eq. (31): rolling moment (Table 3; eq. (28)-(33) normalised by rho pi R^2
+    /// (Omega R)^2 / 2)
+    pub const PROPELLER_ROLL_MU: Var = coefficient("propeller.roll_mu", &limits::ROTOR_COEFFICIENT);
+    /// c_PP,mu of eq. (32): pitching moment (Table 3; eq. (28)-(33) normalised by rho pi R^2
+    /// (Omega R)^2 / 2)
+    pub const PROPELLER_PITCH_MU: Var =
+        coefficient("propeller.pitch_mu", &limits::ROTOR_COEFFICIENT);
+    /// c_PP,lambda_c mu of eq. (32) (not in Table 3: 0) (Table 3; eq. (28)-(33) normalised by
+    /// rho pi R^2 (Omega R)^2 / 2)
+    pub const PROPELLER_PITCH_LAMBDA_MU: Var =
+        coefficient("propeller.pitch_lambda_mu", &limits::ROTOR_COEFFICIENT);
+    /// false (the paper, approximation (10)): every rotor sees the body's air velocity; true:
+    /// v_A/B - omega x p_Pi (adds rate damping)
+    #[vr(80)]
+    pub const EXACT_ROTOR_INFLOW: Var = boolean("exact_rotor_inflow", false);
+}
+
+// The propeller.* constants are read and written as one array.
+const _: () = assert!(PROPELLER_PITCH_LAMBDA_MU.next_vr() - PROPELLER_THRUST_0.vr == 12);
+
+/// The constants as an array, in the order of the `propeller.*` parameters.
 pub fn propeller_to_array(c: &PropellerCoefficients) -> [f64; 12] {
     [
         c.thrust_0,
@@ -143,62 +242,23 @@ impl Unit for Propellers {
         let p = AnnularParams::white();
         // Hover at V = 0: 4 k_T,0 w² = m g.
         let w_h = (p.mass * p.gravity.z / (4.0 * hover_thrust_coefficient(&p))).sqrt();
-        let flow = || (VELOCITY..WIND + 3).collect::<Vec<Vr>>();
-        let all = || {
-            (ROTOR_SPEED..ROTOR_SPEED + 4)
-                .chain(flow())
-                .collect::<Vec<Vr>>()
-        };
         let positions: Vec<f64> = p
             .rotor_position
             .iter()
             .flat_map(|r| [r.x, r.y, r.z])
             .collect();
-        let mut info = ModelInfo::new(
+        ModelInfo::new(
             "annular_propellers",
             "Annular-wing quadrotor propellers in oblique flow (Gill & D'Andrea 2020, eq. (26)-(35), Table 3): per-rotor loads and totals about the centre of mass; NED world, body k_B = thrust axis",
         )
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(&ROTORS).display_unit("rpm").describe("Rotor speed magnitude |Omega_i| (direction: rotor_spin; default: hover)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Vehicle velocity v_B/I, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[0.0, 1.0, 0.0, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world NED (default: hover, k_B up); a zero quaternion is read as the identity with a warning"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Body angular velocity; used only with exact_rotor_inflow (v_A/Pi = v_A/B - omega x p_Pi)"))
-        .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind (velocity of the air), world NED; v_A/B^B = R^T (wind - v), eq. (1)"))
-        .var(real("force", FORCE, "N").output().vector(3).components(XYZ).depends_on(all()).describe("Total propeller force sum F_P^B, eq. (26), body frame"))
-        .var(real("moment", MOMENT, "N.m").output().vector(3).components(XYZ).depends_on(all()).describe("Total propeller moment about the centre of mass, sum [M_P^B + p_Pi x F_P^B], eq. (27) and (8), body frame (includes the rotor torques M_PQ)"));
-        for i in 0..4u32 {
-            let deps = || {
-                [ROTOR_SPEED + i]
-                    .into_iter()
-                    .chain(flow())
-                    .collect::<Vec<Vr>>()
-            };
-            info = info
-                .var(real(&format!("thrust[{}]", i + 1), THRUST + i, "N").output().depends_on(deps()).describe(&format!("Thrust F_PT of {} along k_B, eq. (28)", ROTORS[i as usize])))
-                .var(real(&format!("rotor_torque[{}]", i + 1), ROTOR_TORQUE + i, "N.m").output().depends_on(deps()).describe(&format!("Aerodynamic drag torque Q = |M_PQ| of {}, eq. (33), opposing its rotation (negative = windmilling); the load of eq. (9) in annular_dynamics", ROTORS[i as usize])));
-        }
-        info = info
-            .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho (ISA sea level 1.225); must be > 0"))
-            .var(real("prop_radius", PROP_RADIUS, "m").parameter().start(p.prop_radius).range(&limits::LENGTH).describe("Propeller radius R (8x4.5 in: 0.1016 m); must be > 0"))
-            .var(real("rotor_position", ROTOR_POSITION, "m").parameter().matrix(4, 3).starts(&positions).range(&limits::OFFSET).components(XYZ).describe("Rotor hub positions p_Pi/B from the centre of mass, body frame (row = rotor; arm length and height estimated, models/src/annular/params.rs)"))
-            .var(real("rotor_spin", ROTOR_SPIN, "1").parameter().starts(&p.rotor_spin).min(-1.0).max(1.0).components(&ROTORS).describe("Spin direction of each rotor about +k_B, +1 or -1 (the sign of the paper's Omega_i; must match annular_dynamics)"))
-            .var(boolean("exact_rotor_inflow", EXACT_ROTOR_INFLOW, false).describe("false (the paper, approximation (10)): every rotor sees the body's air velocity; true: v_A/B - omega x p_Pi (adds rate damping)"));
-        let table3 = propeller_to_array(&p.propeller);
-        for (i, (name, text)) in PROPELLER_FIELDS.iter().enumerate() {
-            info = info.var(
-                real(&format!("propeller.{name}"), PROPELLER + i as Vr, "1")
-                    .parameter()
-                    .start(table3[i])
-                    .range(if STATIC_FIELDS.contains(name) {
-                        &limits::STATIC_ROTOR_COEFFICIENT
-                    } else {
-                        &limits::ROTOR_COEFFICIENT
-                    })
-                    .describe(&format!(
-                        "{text} (Table 3; eq. (28)-(33) normalised by rho pi R^2 (Omega R)^2 / 2)"
-                    )),
-            );
-        }
-        info
+        .vars(VARIABLES)
+        .set_starts(ROTOR_SPEED, &[w_h; 4])
+        .set_start(AIR_DENSITY, p.air_density)
+        .set_start(PROP_RADIUS, p.prop_radius)
+        .set_starts(ROTOR_POSITION, &positions)
+        .set_starts(ROTOR_SPIN, &p.rotor_spin)
+        // The 12 consecutive propeller.* constants.
+        .set_starts(PROPELLER_THRUST_0.vr, &propeller_to_array(&p.propeller))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -210,7 +270,8 @@ impl Unit for Propellers {
         params.rotor_position =
             std::array::from_fn(|i| Vector3::new(pos[3 * i], pos[3 * i + 1], pos[3 * i + 2]));
         params.rotor_spin = v.array::<4>(ROTOR_SPIN);
-        params.propeller = propeller_from_array(&v.array::<12>(PROPELLER));
+        // The 12 consecutive propeller.* constants.
+        params.propeller = propeller_from_array(&v.array::<12>(PROPELLER_THRUST_0.vr));
         params.exact_rotor_inflow = v.boolean(EXACT_ROTOR_INFLOW);
         params
             .validate()
@@ -224,6 +285,23 @@ impl Unit for Propellers {
     fn evaluate(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
         let attitude =
             unit_params::attitude_input(v, ATTITUDE, &mut self.warned_zero_attitude, log);
+        self.continuous(v, &attitude);
+        Ok(())
+    }
+
+    const DIRECTIONAL_DERIVATIVES: bool = true;
+
+    fn evaluate_dual(&self, _time: f64, v: &mut DualValues<'_>) -> Option<Result<(), Error>> {
+        let attitude = unit_params::quaternion_of(v, ATTITUDE).unwrap_or_default();
+        self.continuous(v, &attitude);
+        Some(Ok(()))
+    }
+}
+
+impl Propellers {
+    /// The four rotors' loads in oblique flow (Gill & D'Andrea 2020 §2.3), written once for the
+    /// evaluation (f64) and its directional derivatives (dual numbers).
+    fn continuous<S: Store>(&self, v: &mut S, attitude: &UnitQuaternion<S::Scalar>) {
         let velocity = Vector3::from(v.array::<3>(VELOCITY));
         let wind = Vector3::from(v.array::<3>(WIND));
         let omega = Vector3::from(v.array::<3>(ANGULAR_VELOCITY));
@@ -231,9 +309,10 @@ impl Unit for Propellers {
         // Eq. (1): the air velocity relative to the body, body axes.
         let air = attitude.inverse_transform_vector(&(wind - velocity));
         let (mut force, mut moment) = (Vector3::zeros(), Vector3::zeros());
-        let (mut thrust, mut torque) = ([0.0; 4], [0.0; 4]);
+        let zero = S::Scalar::from(0.0);
+        let (mut thrust, mut torque) = ([zero; 4], [zero; 4]);
         for i in 0..4 {
-            let l = rotor_loads(&self.params, i, speed[i], air, omega);
+            let l = rotor_loads_generic(&self.params, i, speed[i], air, omega);
             force += l.force_body;
             moment += l.moment_body;
             thrust[i] = l.thrust;
@@ -243,7 +322,6 @@ impl Unit for Propellers {
         v.set_array(MOMENT, moment.as_slice());
         v.set_array(THRUST, &thrust);
         v.set_array(ROTOR_TORQUE, &torque);
-        Ok(())
     }
 }
 

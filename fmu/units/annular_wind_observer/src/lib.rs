@@ -11,66 +11,124 @@
 //! Sampled at `sample_period` (500 Hz, as the cascade); outputs held between samples. A zero
 //! `attitude` is read as the identity with a warning; a failed sample (a non-finite input)
 //! holds the estimate with a warning and `status` 1.
-//!
-//! # Value references
-//! | vr | variable | causality |
-//! |---|---|---|
-//! | 0–2 | `velocity[3]` m/s, NED | input |
-//! | 3–6 | `attitude[4]` (w, x, y, z), body → NED | input |
-//! | 7–9 | `angular_velocity[3]` rad/s, body | input |
-//! | 10–13 | `rotor_speed[4]` rad/s | input |
-//! | 20–22 | `wind_estimate[3]` m/s, NED | discrete output |
-//! | 23–25 | `residual[3]` m/s², NED | discrete output |
-//! | 26 | `status` (Integer: 0 ok, 1 failed, held) | discrete output |
-//! | 50 | `sample_period` s | parameter |
-//! | 51 | `vehicle` (Integer: 0 white, 1 blue) | parameter |
-//! | 52 | `air_density` kg/m³ | parameter |
-//! | 53 | `velocity_gain` 1/s | parameter |
-//! | 54 | `adaptation_rate` 1/s | parameter |
-//! | 55 | `damping` 1/s | parameter |
-//! | 56 | `max_wind` m/s | parameter |
-//! | 57 | `mass` kg | parameter |
-//! | 58–60 | `gravity[3]` m/s², NED | parameter |
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
-};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::{Vector3, Vector4};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_controllers::annular::AnnularError;
+pub use vars::*;
 use vtol_controllers::annular::cascade::MeasuredState;
-use vtol_controllers::annular::hover_attitude;
 use vtol_controllers::annular::wind_observer::{WindObserver, WindObserverParams};
+use vtol_controllers::annular::{AnnularError, SampleStatus, hover_attitude};
 use vtol_models::annular::{AnnularParams, hover_thrust_coefficient};
-use vtol_models::limits;
-
-pub const VELOCITY: Vr = 0;
-pub const ATTITUDE: Vr = 3;
-pub const ANGULAR_VELOCITY: Vr = 7;
-pub const ROTOR_SPEED: Vr = 10;
-pub const WIND_ESTIMATE: Vr = 20;
-pub const RESIDUAL: Vr = 23;
-/// Integer.
-pub const STATUS: Vr = 26;
-pub const SAMPLE_PERIOD: Vr = 50;
-/// Integer.
-pub const VEHICLE: Vr = 51;
-pub const AIR_DENSITY: Vr = 52;
-pub const VELOCITY_GAIN: Vr = 53;
-pub const ADAPTATION_RATE: Vr = 54;
-pub const DAMPING: Vr = 55;
-pub const MAX_WIND: Vr = 56;
-pub const MASS: Vr = 57;
-pub const GRAVITY: Vr = 58;
 
 /// Default sample period, s (500 Hz).
 pub const DEFAULT_SAMPLE_PERIOD: f64 = 0.002;
 
-const XYZ: &[&str] = &["x", "y", "z"];
-const NED: &[&str] = &["north", "east", "down"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
-const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+/// The unit's variables, one declaration each; value references follow the order. The hover
+/// attitude and rotor speeds, the vehicle's and the observer's defaults
+/// (`WindObserverParams::default()`) are set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, integer, real};
+    use vtol_controllers::annular::wind_observer::WindObserverParams;
+    use vtol_models::limits;
+
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const NED: &[&str] = &["north", "east", "down"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const ROTORS: &[&str] = &["rotor 0", "rotor 1", "rotor 2", "rotor 3"];
+
+    /// Measured velocity, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Measured attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity
+    /// with a warning
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .vector(4)
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Measured body rate, body frame
+    pub const ANGULAR_VELOCITY: Var = real("angular_velocity", "rad/s")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_VELOCITY)
+        .components(XYZ);
+    /// Measured rotor speed magnitudes (default: hover)
+    pub const ROTOR_SPEED: Var = real("rotor_speed", "rad/s")
+        .input()
+        .vector(4)
+        .range(&limits::SIGNED_ROTOR_SPEED)
+        .components(ROTORS);
+
+    /// Every input: the observer's model is driven by all of them.
+    const INPUTS: &[Span] = &[
+        VELOCITY.span(),
+        ATTITUDE.span(),
+        ANGULAR_VELOCITY.span(),
+        ROTOR_SPEED.span(),
+    ];
+
+    /// Estimated wind w (velocity of the air), world NED, horizontal (down component 0); for
+    /// annular_position_control.wind_estimate
+    #[vr(20)]
+    pub const WIND_ESTIMATE: Var = real("wind_estimate", "m/s")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(INPUTS);
+    /// Acceleration the model with the estimate does not explain, world NED (low-passed at
+    /// velocity_gain)
+    pub const RESIDUAL: Var = real("residual", "m/s2")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(INPUTS);
+    /// 0 ok; 1 the sample failed (a non-finite input): estimate held
+    pub const STATUS: Var = integer("status", 0).discrete_output().depends_on(INPUTS);
+    /// Sample period (500 Hz, the cascade's: a held estimate would step the allocations' command);
+    /// must be > 0
+    #[vr(50)]
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .start(super::DEFAULT_SAMPLE_PERIOD)
+        .range(&limits::SAMPLE_PERIOD);
+    /// Vehicle model of the loads (wing fit, Table 2; propellers, Table 3): 0 = white, 1 = blue
+    pub const VEHICLE: Var = integer("vehicle", 0).min(0.0).max(1.0);
+    /// Air density rho of the load model; must be > 0
+    pub const AIR_DENSITY: Var = real("air_density", "kg/m3")
+        .parameter()
+        .range(&limits::AIR_DENSITY);
+    /// Velocity-observer gain l: the residual is the acceleration error low-passed at this
+    /// bandwidth
+    pub const VELOCITY_GAIN: Var = real("velocity_gain", "1/s")
+        .parameter()
+        .range(&WindObserverParams::GAIN);
+    /// Adaptation rate k_w: the bandwidth at which the estimate follows the wind; 0 freezes it
+    pub const ADAPTATION_RATE: Var = real("adaptation_rate", "1/s")
+        .parameter()
+        .range(&WindObserverParams::GAIN);
+    /// Levenberg-Marquardt damping lambda: below this sensitivity |da/dw| (hover) the estimate is
+    /// held rather than adapted; must be > 0
+    pub const DAMPING: Var = real("damping", "1/s")
+        .parameter()
+        .range(&WindObserverParams::DAMPING);
+    /// Bound on the norm of the estimate
+    pub const MAX_WIND: Var = real("max_wind", "m/s")
+        .parameter()
+        .range(&WindObserverParams::MAX_WIND);
+    /// Vehicle mass m of the model, eq. (6) (white: 0.71 kg); must be > 0
+    pub const MASS: Var = real("mass", "kg").parameter().range(&limits::MASS);
+    /// Gravity g, world NED
+    pub const GRAVITY: Var = real("gravity", "m/s2")
+        .parameter()
+        .vector(3)
+        .range(&limits::GRAVITY)
+        .components(NED);
+}
 
 /// The observer's vehicle model from the FMU parameters (the same mass and gravity as
 /// `annular_position_control`'s, so the two units model one vehicle).
@@ -116,32 +174,20 @@ impl Unit for WindObserverUnit {
         let hq = hover_attitude(0.0);
         let hq = hq.quaternion();
         let w_h = (p.mass * p.gravity.z / (4.0 * hover_thrust_coefficient(&p))).sqrt();
-        let inputs: Vec<Vr> = (VELOCITY..ROTOR_SPEED + 4).collect();
-        let out = |name: &str, vr: Vr, unit: &'static str| {
-            real(name, vr, unit)
-                .discrete_output()
-                .depends_on(inputs.clone())
-        };
         ModelInfo::new(
             "annular_wind_observer",
             "Annular-wing wind estimate for the allocations (Gill & D'Andrea 2020, sec. 6 future work): measured motion against the vehicle model of sec. 2, damped Gauss-Newton on the acceleration residual; sampled",
         )
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Measured velocity, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[hq.w, hq.i, hq.j, hq.k]).range(&limits::QUATERNION).components(WXYZ).describe("Measured attitude, quaternion (w, x, y, z), body to world NED; zero is read as the identity with a warning"))
-        .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Measured body rate, body frame"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").input().starts(&[w_h; 4]).range(&limits::SIGNED_ROTOR_SPEED).components(ROTORS).describe("Measured rotor speed magnitudes (default: hover)"))
-        .var(out("wind_estimate", WIND_ESTIMATE, "m/s").vector(3).components(NED).describe("Estimated wind w (velocity of the air), world NED, horizontal (down component 0); for annular_position_control.wind_estimate"))
-        .var(out("residual", RESIDUAL, "m/s2").vector(3).components(NED).describe("Acceleration the model with the estimate does not explain, world NED (low-passed at velocity_gain)"))
-        .var(integer("status", STATUS, 0).discrete_output().depends_on(inputs).describe("0 ok; 1 the sample failed (a non-finite input): estimate held"))
-        .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(DEFAULT_SAMPLE_PERIOD).range(&limits::SAMPLE_PERIOD).describe("Sample period (500 Hz, the cascade's: a held estimate would step the allocations' command); must be > 0"))
-        .var(integer("vehicle", VEHICLE, 0).min(0.0).max(1.0).describe("Vehicle model of the loads (wing fit, Table 2; propellers, Table 3): 0 = white, 1 = blue"))
-        .var(real("air_density", AIR_DENSITY, "kg/m3").parameter().start(p.air_density).range(&limits::AIR_DENSITY).describe("Air density rho of the load model; must be > 0"))
-        .var(real("velocity_gain", VELOCITY_GAIN, "1/s").parameter().start(d.velocity_gain).range(&WindObserverParams::GAIN).describe("Velocity-observer gain l: the residual is the acceleration error low-passed at this bandwidth"))
-        .var(real("adaptation_rate", ADAPTATION_RATE, "1/s").parameter().start(d.adaptation_rate).range(&WindObserverParams::GAIN).describe("Adaptation rate k_w: the bandwidth at which the estimate follows the wind; 0 freezes it"))
-        .var(real("damping", DAMPING, "1/s").parameter().start(d.damping).range(&WindObserverParams::DAMPING).describe("Levenberg-Marquardt damping lambda: below this sensitivity |da/dw| (hover) the estimate is held rather than adapted; must be > 0"))
-        .var(real("max_wind", MAX_WIND, "m/s").parameter().start(d.max_wind).range(&WindObserverParams::MAX_WIND).describe("Bound on the norm of the estimate"))
-        .var(real("mass", MASS, "kg").parameter().start(p.mass).range(&limits::MASS).describe("Vehicle mass m of the model, eq. (6) (white: 0.71 kg); must be > 0"))
-        .var(real("gravity", GRAVITY, "m/s2").parameter().starts(p.gravity.as_slice()).range(&limits::GRAVITY).components(NED).describe("Gravity g, world NED"))
+        .vars(VARIABLES)
+        .set_starts(ATTITUDE, &[hq.w, hq.i, hq.j, hq.k])
+        .set_starts(ROTOR_SPEED, &[w_h; 4])
+        .set_start(AIR_DENSITY, p.air_density)
+        .set_start(VELOCITY_GAIN, d.velocity_gain)
+        .set_start(ADAPTATION_RATE, d.adaptation_rate)
+        .set_start(DAMPING, d.damping)
+        .set_start(MAX_WIND, d.max_wind)
+        .set_start(MASS, p.mass)
+        .set_starts(GRAVITY, p.gravity.as_slice())
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -175,12 +221,12 @@ impl WindObserverUnit {
             Ok(o) => {
                 v.set_array(WIND_ESTIMATE, o.wind.as_slice());
                 v.set_array(RESIDUAL, o.residual.as_slice());
-                v.set_integer(STATUS, 0);
+                v.set_integer(STATUS, SampleStatus::Ok as i32);
             }
             Err(e) => {
                 let message = format!("wind observer at t = {t} s: {e}; holding the estimate");
                 unit_params::warn_once(&mut self.warned_failed, log, &message);
-                v.set_integer(STATUS, 1);
+                v.set_integer(STATUS, SampleStatus::Failed as i32);
             }
         }
     }

@@ -8,54 +8,14 @@
 //! The outputs are algebraic in time (no states, no inputs): position and its first four
 //! derivatives. The default is the straight line of the paper's §5: 60 m north at 10 m
 //! altitude, reaching 10 m/s at its midpoint (limits 10 m/s, 2.5 m/s², 2.5 m/s³, 12 s).
-//!
-//! # Value references
-//! | vr | variable | causality |
-//! |---|---|---|
-//! | 0–2 | `position_ref[3]` m, NED | output |
-//! | 3–5 | `velocity_ref[3]` m/s, NED | output |
-//! | 6–8 | `acceleration_ref[3]` m/s², NED | output |
-//! | 9–11 | `jerk_ref[3]` m/s³, NED | output |
-//! | 12–14 | `snap_ref[3]` m/s⁴, NED | output |
-//! | 15 | `duration` s (departure to arrival at the last waypoint) | output |
-//! | 20–22 | `start_position[3]` m, NED | parameter |
-//! | 23 | `departure_time` s | parameter |
-//! | 24 | `max_velocity` m/s | parameter |
-//! | 25 | `max_acceleration` m/s² | parameter |
-//! | 26 | `max_jerk` m/s³ | parameter |
-//! | 30–53 | `waypoint[8,3]` m, NED (row = waypoint) | parameter |
-//! | 60–67 | `dwell[8]` s | parameter |
-//! | 70 | `waypoint_count` (Integer, 0…8) | parameter |
-//! | 71 | `circle_radius` m | parameter |
-//! | 72 | `circle_laps` (0: the waypoints) | parameter |
 
-use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, integer, real};
+use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
+pub use vars::*;
 use vtol_controllers::annular::trajectory::{
     CircleTrajectory, HarmonicJerkTrajectory, MotionLimits, SetPoint, Waypoint,
 };
-use vtol_models::limits;
-
-pub const POSITION_REF: Vr = 0;
-pub const VELOCITY_REF: Vr = 3;
-pub const ACCELERATION_REF: Vr = 6;
-pub const JERK_REF: Vr = 9;
-pub const SNAP_REF: Vr = 12;
-pub const DURATION: Vr = 15;
-pub const START_POSITION: Vr = 20;
-pub const DEPARTURE_TIME: Vr = 23;
-pub const MAX_VELOCITY: Vr = 24;
-pub const MAX_ACCELERATION: Vr = 25;
-pub const MAX_JERK: Vr = 26;
-/// `waypoint[j,i]` at `WAYPOINT + 3 (j − 1) + (i − 1)`.
-pub const WAYPOINT: Vr = 30;
-pub const DWELL: Vr = 60;
-/// Integer.
-pub const WAYPOINT_COUNT: Vr = 70;
-pub const CIRCLE_RADIUS: Vr = 71;
-pub const CIRCLE_LAPS: Vr = 72;
 
 /// Capacity of the waypoint list.
 pub const MAX_WAYPOINTS: usize = 8;
@@ -64,7 +24,118 @@ pub const MAX_WAYPOINTS: usize = 8;
 pub const DEFAULT_START: [f64; 3] = [0.0, 0.0, -10.0];
 pub const DEFAULT_WAYPOINT: [f64; 3] = [60.0, 0.0, -10.0];
 
-const NED: &[&str] = &["north", "east", "down"];
+/// The unit's variables, one declaration each; value references follow the order. The motion
+/// limits' defaults are `MotionLimits::straight_line()`, set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use super::{DEFAULT_START, DEFAULT_WAYPOINT, MAX_WAYPOINTS};
+    use fmu_export::declare::{Var, integer, real};
+    use vtol_controllers::annular::trajectory::{CircleTrajectory, MotionLimits};
+    use vtol_models::limits;
+
+    const NED: &[&str] = &["north", "east", "down"];
+    /// The waypoint table's start: `DEFAULT_WAYPOINT` first, the other rows zero.
+    const WAYPOINT_STARTS: [f64; 3 * MAX_WAYPOINTS] = {
+        let mut w = [0.0; 3 * MAX_WAYPOINTS];
+        let mut i = 0;
+        while i < 3 {
+            w[i] = DEFAULT_WAYPOINT[i];
+            i += 1;
+        }
+        w
+    };
+
+    /// Reference position p_ref, world NED
+    pub const POSITION_REF: Var = real("position_ref", "m")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference velocity v_ref, world NED
+    pub const VELOCITY_REF: Var = real("velocity_ref", "m/s")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference acceleration a_ref, world NED
+    pub const ACCELERATION_REF: Var = real("acceleration_ref", "m/s2")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference jerk, world NED: a raised-cosine pulse along each move, eq. (70)
+    pub const JERK_REF: Var = real("jerk_ref", "m/s3")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference snap (continuous; the crackle is bounded), world NED
+    pub const SNAP_REF: Var = real("snap_ref", "m/s4")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Time from departure_time to the arrival at the last waypoint (dwell not included) or the
+    /// end of the circle; afterwards that point is held
+    pub const DURATION: Var = real("duration", "s").output().depends_on(&[]);
+    /// Position held until departure_time, world NED (default: 10 m altitude)
+    #[vr(20)]
+    pub const START_POSITION: Var = real("start_position", "m")
+        .parameter()
+        .starts(&DEFAULT_START)
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Simulation time at which the first move starts
+    pub const DEPARTURE_TIME: Var = real("departure_time", "s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::TIME);
+    /// Peak speed along each move (sec. 5: 10 m/s); must be > 0
+    pub const MAX_VELOCITY: Var = real("max_velocity", "m/s")
+        .parameter()
+        .range(&MotionLimits::VELOCITY);
+    /// Peak acceleration along each move (not given in the paper: 2.5); must be > 0
+    pub const MAX_ACCELERATION: Var = real("max_acceleration", "m/s2")
+        .parameter()
+        .range(&MotionLimits::ACCELERATION);
+    /// Peak jerk j_max of eq. (70) along each move (not given in the paper: 2.5); must be > 0
+    pub const MAX_JERK: Var = real("max_jerk", "m/s3")
+        .parameter()
+        .range(&MotionLimits::JERK);
+    /// Waypoints in order, world NED, row j = waypoint j; only the first waypoint_count rows
+    /// are used (default: 60 m north, the sec. 5 straight line)
+    #[vr(30)]
+    pub const WAYPOINT: Var = real("waypoint", "m")
+        .parameter()
+        .matrix(MAX_WAYPOINTS as u32, 3)
+        .starts(&WAYPOINT_STARTS)
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Hold time at each waypoint after arriving, s (>= 0)
+    #[vr(60)]
+    pub const DWELL: Var = real("dwell", "s")
+        .parameter()
+        .vector(MAX_WAYPOINTS as u32)
+        .range(&limits::DURATION);
+    /// Number of waypoints used, 0..8 (0: hold start_position)
+    #[vr(70)]
+    pub const WAYPOINT_COUNT: Var = integer("waypoint_count", 1)
+        .min(0.0)
+        .max(MAX_WAYPOINTS as f64);
+    /// Radius of the circle flown when circle_laps > 0 (sec. 5: 10 m); must be > 0
+    pub const CIRCLE_RADIUS: Var = real("circle_radius", "m")
+        .parameter()
+        .start(10.0)
+        .range(&CircleTrajectory::RADIUS);
+    /// Laps of a horizontal circle instead of the waypoints: from rest at start_position,
+    /// centred circle_radius south of it, heading east first (north -> east), the arc length a
+    /// harmonic-jerk profile (70) within the limits; 0 = fly the waypoints
+    pub const CIRCLE_LAPS: Var = real("circle_laps", "1")
+        .parameter()
+        .start(0.0)
+        .min(0.0)
+        .max(*CircleTrajectory::LAPS.end());
+}
 
 /// The path the set-points follow.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -114,28 +185,14 @@ fn finite_positive(name: &str, x: f64, unit: &str) -> Result<(), Error> {
 impl Unit for HarmonicJerkUnit {
     fn model_info() -> ModelInfo {
         let lim = MotionLimits::straight_line();
-        let mut waypoints = [0.0; 3 * MAX_WAYPOINTS];
-        waypoints[..3].copy_from_slice(&DEFAULT_WAYPOINT);
         ModelInfo::new(
             "harmonic_jerk_trajectory",
             "Harmonic-jerk bounded-crackle set-point trajectory through waypoints (Gill & D'Andrea 2020, sec. 3.8, eq. (70)); world NED",
         )
-        .var(real("position_ref", POSITION_REF, "m").output().vector(3).components(NED).depends_on([]).describe("Reference position p_ref, world NED"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").output().vector(3).components(NED).depends_on([]).describe("Reference velocity v_ref, world NED"))
-        .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").output().vector(3).components(NED).depends_on([]).describe("Reference acceleration a_ref, world NED"))
-        .var(real("jerk_ref", JERK_REF, "m/s3").output().vector(3).components(NED).depends_on([]).describe("Reference jerk, world NED: a raised-cosine pulse along each move, eq. (70)"))
-        .var(real("snap_ref", SNAP_REF, "m/s4").output().vector(3).components(NED).depends_on([]).describe("Reference snap (continuous; the crackle is bounded), world NED"))
-        .var(real("duration", DURATION, "s").output().depends_on([]).describe("Time from departure_time to the arrival at the last waypoint (dwell not included) or the end of the circle; afterwards that point is held"))
-        .var(real("start_position", START_POSITION, "m").parameter().starts(&DEFAULT_START).range(&limits::POSITION).components(NED).describe("Position held until departure_time, world NED (default: 10 m altitude)"))
-        .var(real("departure_time", DEPARTURE_TIME, "s").parameter().start(0.0).range(&limits::TIME).describe("Simulation time at which the first move starts"))
-        .var(real("max_velocity", MAX_VELOCITY, "m/s").parameter().start(lim.velocity).range(&MotionLimits::VELOCITY).describe("Peak speed along each move (sec. 5: 10 m/s); must be > 0"))
-        .var(real("max_acceleration", MAX_ACCELERATION, "m/s2").parameter().start(lim.acceleration).range(&MotionLimits::ACCELERATION).describe("Peak acceleration along each move (not given in the paper: 2.5); must be > 0"))
-        .var(real("max_jerk", MAX_JERK, "m/s3").parameter().start(lim.jerk).range(&MotionLimits::JERK).describe("Peak jerk j_max of eq. (70) along each move (not given in the paper: 2.5); must be > 0"))
-        .var(real("waypoint", WAYPOINT, "m").parameter().matrix(MAX_WAYPOINTS, 3).starts(&waypoints).range(&limits::POSITION).components(NED).describe("Waypoints in order, world NED, row j = waypoint j; only the first waypoint_count rows are used (default: 60 m north, the sec. 5 straight line)"))
-        .var(real("dwell", DWELL, "s").parameter().vector(MAX_WAYPOINTS).range(&limits::DURATION).describe("Hold time at each waypoint after arriving, s (>= 0)"))
-        .var(integer("waypoint_count", WAYPOINT_COUNT, 1).min(0.0).max(MAX_WAYPOINTS as f64).describe("Number of waypoints used, 0..8 (0: hold start_position)"))
-        .var(real("circle_radius", CIRCLE_RADIUS, "m").parameter().start(10.0).range(&CircleTrajectory::RADIUS).describe("Radius of the circle flown when circle_laps > 0 (sec. 5: 10 m); must be > 0"))
-        .var(real("circle_laps", CIRCLE_LAPS, "1").parameter().start(0.0).min(0.0).max(*CircleTrajectory::LAPS.end()).describe("Laps of a horizontal circle instead of the waypoints: from rest at start_position, centred circle_radius south of it, heading east first (north -> east), the arc length a harmonic-jerk profile (70) within the limits; 0 = fly the waypoints"))
+        .vars(VARIABLES)
+        .set_start(MAX_VELOCITY, lim.velocity)
+        .set_start(MAX_ACCELERATION, lim.acceleration)
+        .set_start(MAX_JERK, lim.jerk)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -187,7 +244,7 @@ impl Unit for HarmonicJerkUnit {
         } else {
             let mut waypoints = Vec::with_capacity(count as usize);
             for j in 0..count as Vr {
-                let position = Vector3::from(v.array::<3>(WAYPOINT + 3 * j));
+                let position = Vector3::from(v.array::<3>(WAYPOINT.row(j)));
                 if !position.iter().all(|x| x.is_finite()) {
                     return Err(Error::new(format!(
                         "parameter 'waypoint[{},:]' = {:?}: must be finite",
@@ -195,7 +252,7 @@ impl Unit for HarmonicJerkUnit {
                         position.as_slice()
                     )));
                 }
-                let dwell = v.real(DWELL + j);
+                let dwell = v.real(DWELL.at_index(j));
                 if !(dwell.is_finite() && dwell >= 0.0) {
                     return Err(Error::new(format!(
                         "parameter 'dwell[{}]' = {dwell}: must be finite and >= 0 (s)",

@@ -15,63 +15,172 @@
 //! the altitude error and the drift off the line, not the along-track position (which this
 //! controller does not command).
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
-};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
+pub use vars::*;
 use vtol_controllers::tailsitter::attitude::AttitudeLoop;
 use vtol_controllers::tailsitter::linear_transition::{
-    self as lt, AltitudeGains, HoverGains, LinearTransition, LinearTransitionParams, Measurement,
-    Schedule,
+    AltitudeGains, HoverGains, LinearTransition, LinearTransitionParams, Measurement, Schedule,
 };
-use vtol_models::limits;
-
-const POSITION: Vr = 0;
-const VELOCITY: Vr = 3;
-const ATTITUDE: Vr = 6;
-const THRUST_ACCEL_CMD: Vr = 10;
-const ANGULAR_VELOCITY_CMD: Vr = 11;
-const POSITION_REF: Vr = 14;
-const ATTITUDE_REF: Vr = 17;
-const PITCH_REF: Vr = 21;
-const PHASE: Vr = 22;
-const SAMPLE_PERIOD: Vr = 30;
-const START_POSITION: Vr = 31;
-const HEADING: Vr = 34;
-const ALTITUDE: Vr = 35;
-const TRANSITION_START: Vr = 36;
-const RAMP_DURATION: Vr = 37;
-const LEVEL_DURATION: Vr = 38;
-const RAMP_DURATION_BACK: Vr = 39;
-const LEVEL_PITCH: Vr = 40;
-const ALTITUDE_KP: Vr = 41;
-const ALTITUDE_KI: Vr = 42;
-const ALTITUDE_KD: Vr = 43;
-const ALTITUDE_INTEGRAL_LIMIT: Vr = 44;
-const POSITION_GAIN: Vr = 45;
-const VELOCITY_GAIN: Vr = 46;
-const VELOCITY_INTEGRAL_GAIN: Vr = 47;
-const MAX_SPEED: Vr = 48;
-const MAX_TILT: Vr = 49;
-const ATTITUDE_GAIN: Vr = 50;
-const MAX_RATE: Vr = 53;
-const THRUST_ACCEL_MIN: Vr = 56;
-const THRUST_ACCEL_MAX: Vr = 57;
-const GRAVITY: Vr = 58;
-
-const NED: &[&str] = &["north", "east", "down"];
-const XYZ: &[&str] = &["x", "y", "z"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
 
 const ABOUT: &str = "Linear-transition baseline of the tail-sitter (Lu et al. 2023, sec. 8.3.1; Lyu et al. 2017b): hover position loop, pitch set-point ramped linearly between 90 deg and level_pitch, altitude PID on the thrust, attitude P loop to body-rate commands";
-const ABOUT_POSITION_REF: &str = "Commanded position, world NED: the hover set-point, or (phases 1-3) the point of the line at the commanded altitude abreast of the vehicle";
-const ABOUT_PHASE: &str = "0 hover, 1 forward transition, 2 level flight, 3 backward transition, 4 hover where the backward transition ended";
-const ABOUT_START: &str =
-    "Start of the forward transition (may be negative: a flight that starts in level flight)";
-const ABOUT_THRUST: &str =
-    "Commanded thrust acceleration a_T along the nose (to rate_controller.thrust_accel_cmd)";
+
+/// The unit's variables, one declaration each; value references follow the order. The
+/// parameter defaults (`LinearTransitionParams::default()`) are set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, integer, real};
+    use vtol_controllers::tailsitter::attitude::AttitudeLoop;
+    use vtol_controllers::tailsitter::linear_transition as lt;
+    use vtol_models::limits;
+
+    const NED: &[&str] = &["north", "east", "down"];
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    /// The measured state: every output of a sample depends on all of it.
+    const STATE: &[Span] = &[POSITION.span(), VELOCITY.span(), ATTITUDE.span()];
+
+    /// Measured position, world NED
+    pub const POSITION: Var = real("position", "m")
+        .input()
+        .vector(3)
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Measured velocity, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Measured attitude quaternion (w, x, y, z), body to world
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[1.0, 0.0, 0.0, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Commanded thrust acceleration a_T along the nose (to rate_controller.thrust_accel_cmd)
+    pub const THRUST_ACCEL_CMD: Var = real("thrust_accel_cmd", "m/s2")
+        .discrete_output()
+        .depends_on(STATE);
+    /// Commanded body rates (to rate_controller.angular_velocity_cmd)
+    pub const ANGULAR_VELOCITY_CMD: Var = real("angular_velocity_cmd", "rad/s")
+        .discrete_output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(STATE)
+        .display_unit("deg/s");
+    /// Commanded position, world NED: the hover set-point, or (phases 1-3) the point of the line
+    /// at the commanded altitude abreast of the vehicle
+    pub const POSITION_REF: Var = real("position_ref", "m")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(STATE);
+    /// Attitude set-point (w, x, y, z), body to world
+    pub const ATTITUDE_REF: Var = real("attitude_ref", "1")
+        .discrete_output()
+        .vector(4)
+        .components(WXYZ)
+        .depends_on(STATE);
+    /// Scheduled pitch of the nose above the horizon: 90 deg in hover, the linear ramps,
+    /// level_pitch in level flight
+    pub const PITCH_REF: Var = real("pitch_ref", "rad")
+        .discrete_output()
+        .depends_on(STATE)
+        .display_unit("deg");
+    /// 0 hover, 1 forward transition, 2 level flight, 3 backward transition, 4 hover where the
+    /// backward transition ended
+    pub const PHASE: Var = integer("phase", 0).discrete_output().depends_on(STATE);
+    /// Sample period of the controller
+    #[vr(30)]
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .range(&limits::SAMPLE_PERIOD);
+    /// Start of the line and first hover position, world NED (down is replaced by -altitude)
+    pub const START_POSITION: Var = real("start_position", "m")
+        .parameter()
+        .vector(3)
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Direction of the line and of the nose in the transitions, from north towards east
+    pub const HEADING: Var = real("heading", "rad")
+        .parameter()
+        .range(&limits::HEADING)
+        .display_unit("deg");
+    /// Commanded altitude (position z = -altitude)
+    pub const ALTITUDE: Var = real("altitude", "m").parameter().range(&lt::ALTITUDE);
+    /// Start of the forward transition (may be negative: a flight that starts in level flight)
+    pub const TRANSITION_START: Var = real("transition_start", "s")
+        .parameter()
+        .range(&limits::TIME);
+    /// Duration of the forward pitch ramp, 90 deg to level_pitch
+    pub const RAMP_DURATION: Var = real("ramp_duration", "s")
+        .parameter()
+        .range(&lt::RAMP_DURATION);
+    /// Duration of level flight between the ramps
+    pub const LEVEL_DURATION: Var = real("level_duration", "s")
+        .parameter()
+        .range(&limits::DURATION);
+    /// Duration of the backward pitch ramp, level_pitch to 90 deg
+    pub const RAMP_DURATION_BACK: Var = real("ramp_duration_back", "s")
+        .parameter()
+        .range(&lt::RAMP_DURATION);
+    /// Pitch of level flight (13 deg at 18 m/s, Lu et al. Fig. 15)
+    pub const LEVEL_PITCH: Var = real("level_pitch", "rad")
+        .parameter()
+        .range(&lt::LEVEL_PITCH)
+        .display_unit("deg");
+    /// Altitude PID: vertical acceleration per m of altitude error
+    pub const ALTITUDE_KP: Var = real("altitude_kp", "1/s2").parameter().range(&lt::GAIN);
+    /// Altitude PID: gain on the integral of the altitude error
+    pub const ALTITUDE_KI: Var = real("altitude_ki", "1/s3").parameter().range(&lt::GAIN);
+    /// Altitude PID: damping on the measured climb rate
+    pub const ALTITUDE_KD: Var = real("altitude_kd", "1/s").parameter().range(&lt::GAIN);
+    /// Bound of the altitude PID's integral term
+    pub const ALTITUDE_INTEGRAL_LIMIT: Var = real("altitude_integral_limit", "m/s2")
+        .parameter()
+        .range(&lt::INTEGRAL_LIMIT);
+    /// Hover: horizontal velocity set-point per m of position error
+    pub const POSITION_GAIN: Var = real("position_gain", "1/s").parameter().range(&lt::GAIN);
+    /// Hover: horizontal acceleration per m/s of velocity error
+    pub const VELOCITY_GAIN: Var = real("velocity_gain", "1/s").parameter().range(&lt::GAIN);
+    /// Hover: gain on the integral of the velocity error
+    pub const VELOCITY_INTEGRAL_GAIN: Var = real("velocity_integral_gain", "1/s2")
+        .parameter()
+        .range(&lt::GAIN);
+    /// Hover: largest horizontal speed the position loop asks for
+    pub const MAX_SPEED: Var = real("max_speed", "m/s").parameter().range(&lt::MAX_SPEED);
+    /// Hover: largest tilt of the thrust axis from the vertical
+    pub const MAX_TILT: Var = real("max_tilt", "rad")
+        .parameter()
+        .range(&lt::MAX_TILT)
+        .display_unit("deg");
+    /// Attitude P loop: body rate per rad of attitude error
+    pub const ATTITUDE_GAIN: Var = real("attitude_gain", "1/s")
+        .parameter()
+        .vector(3)
+        .range(&AttitudeLoop::GAIN)
+        .components(XYZ);
+    /// Largest body-rate command per axis
+    pub const MAX_RATE: Var = real("max_rate", "rad/s")
+        .parameter()
+        .vector(3)
+        .range(&AttitudeLoop::MAX_RATE)
+        .components(XYZ)
+        .display_unit("deg/s");
+    /// Lower bound of thrust_accel_cmd
+    pub const THRUST_ACCEL_MIN: Var = real("thrust_accel_min", "m/s2")
+        .parameter()
+        .range(&lt::THRUST_ACCEL);
+    /// Upper bound of thrust_accel_cmd (22.8 m/s2: full throttle of the rate loop, k_T = 0.43 /
+    /// 9.81)
+    pub const THRUST_ACCEL_MAX: Var = real("thrust_accel_max", "m/s2")
+        .parameter()
+        .range(&lt::THRUST_ACCEL);
+    /// Gravity (down)
+    pub const GRAVITY: Var = real("gravity", "m/s2").parameter().range(&lt::GRAVITY);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct LinearTransitionUnit {
@@ -80,47 +189,33 @@ pub struct LinearTransitionUnit {
     warned_zero_attitude: bool,
 }
 
-fn declare_outputs(info: ModelInfo) -> ModelInfo {
-    let inputs: Vec<Vr> = (POSITION..ATTITUDE + 4).collect();
-    info.var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").discrete_output().depends_on(inputs.clone()).describe(ABOUT_THRUST))
-        .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").discrete_output().vector(3).components(XYZ).depends_on(inputs.clone()).display_unit("deg/s").describe("Commanded body rates (to rate_controller.angular_velocity_cmd)"))
-        .var(real("position_ref", POSITION_REF, "m").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe(ABOUT_POSITION_REF))
-        .var(real("attitude_ref", ATTITUDE_REF, "1").discrete_output().vector(4).components(WXYZ).depends_on(inputs.clone()).describe("Attitude set-point (w, x, y, z), body to world"))
-        .var(real("pitch_ref", PITCH_REF, "rad").discrete_output().depends_on(inputs.clone()).display_unit("deg").describe("Scheduled pitch of the nose above the horizon: 90 deg in hover, the linear ramps, level_pitch in level flight"))
-        .var(integer("phase", PHASE, 0).discrete_output().depends_on(inputs).describe(ABOUT_PHASE))
-}
-
-fn declare_schedule(info: ModelInfo) -> ModelInfo {
+/// The parameters' start values: the defaults of the library.
+fn set_defaults(info: ModelInfo) -> ModelInfo {
     let d = LinearTransitionParams::default();
-    let s = d.schedule;
-    info.var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(d.sample_period).range(&limits::SAMPLE_PERIOD).describe("Sample period of the controller"))
-        .var(real("start_position", START_POSITION, "m").parameter().starts(d.start_position.as_slice()).range(&limits::POSITION).components(NED).describe("Start of the line and first hover position, world NED (down is replaced by -altitude)"))
-        .var(real("heading", HEADING, "rad").parameter().start(d.heading).range(&limits::HEADING).display_unit("deg").describe("Direction of the line and of the nose in the transitions, from north towards east"))
-        .var(real("altitude", ALTITUDE, "m").parameter().start(d.altitude).range(&lt::ALTITUDE).describe("Commanded altitude (position z = -altitude)"))
-        .var(real("transition_start", TRANSITION_START, "s").parameter().start(s.transition_start).range(&limits::TIME).describe(ABOUT_START))
-        .var(real("ramp_duration", RAMP_DURATION, "s").parameter().start(s.ramp_duration).range(&lt::RAMP_DURATION).describe("Duration of the forward pitch ramp, 90 deg to level_pitch"))
-        .var(real("level_duration", LEVEL_DURATION, "s").parameter().start(s.level_duration).range(&limits::DURATION).describe("Duration of level flight between the ramps"))
-        .var(real("ramp_duration_back", RAMP_DURATION_BACK, "s").parameter().start(s.ramp_duration_back).range(&lt::RAMP_DURATION).describe("Duration of the backward pitch ramp, level_pitch to 90 deg"))
-        .var(real("level_pitch", LEVEL_PITCH, "rad").parameter().start(s.level_pitch).range(&lt::LEVEL_PITCH).display_unit("deg").describe("Pitch of level flight (13 deg at 18 m/s, Lu et al. Fig. 15)"))
-}
-
-fn declare_gains(info: ModelInfo) -> ModelInfo {
-    let d = LinearTransitionParams::default();
-    let (a, h) = (d.altitude_gains, d.hover);
-    info.var(real("altitude_kp", ALTITUDE_KP, "1/s2").parameter().start(a.kp).range(&lt::GAIN).describe("Altitude PID: vertical acceleration per m of altitude error"))
-        .var(real("altitude_ki", ALTITUDE_KI, "1/s3").parameter().start(a.ki).range(&lt::GAIN).describe("Altitude PID: gain on the integral of the altitude error"))
-        .var(real("altitude_kd", ALTITUDE_KD, "1/s").parameter().start(a.kd).range(&lt::GAIN).describe("Altitude PID: damping on the measured climb rate"))
-        .var(real("altitude_integral_limit", ALTITUDE_INTEGRAL_LIMIT, "m/s2").parameter().start(a.integral_limit).range(&lt::INTEGRAL_LIMIT).describe("Bound of the altitude PID's integral term"))
-        .var(real("position_gain", POSITION_GAIN, "1/s").parameter().start(h.position).range(&lt::GAIN).describe("Hover: horizontal velocity set-point per m of position error"))
-        .var(real("velocity_gain", VELOCITY_GAIN, "1/s").parameter().start(h.velocity).range(&lt::GAIN).describe("Hover: horizontal acceleration per m/s of velocity error"))
-        .var(real("velocity_integral_gain", VELOCITY_INTEGRAL_GAIN, "1/s2").parameter().start(h.velocity_integral).range(&lt::GAIN).describe("Hover: gain on the integral of the velocity error"))
-        .var(real("max_speed", MAX_SPEED, "m/s").parameter().start(h.max_speed).range(&lt::MAX_SPEED).describe("Hover: largest horizontal speed the position loop asks for"))
-        .var(real("max_tilt", MAX_TILT, "rad").parameter().start(h.max_tilt).range(&lt::MAX_TILT).display_unit("deg").describe("Hover: largest tilt of the thrust axis from the vertical"))
-        .var(real("attitude_gain", ATTITUDE_GAIN, "1/s").parameter().starts(d.attitude.gain.as_slice()).range(&AttitudeLoop::GAIN).components(XYZ).describe("Attitude P loop: body rate per rad of attitude error"))
-        .var(real("max_rate", MAX_RATE, "rad/s").parameter().starts(d.attitude.max_rate.as_slice()).range(&AttitudeLoop::MAX_RATE).components(XYZ).display_unit("deg/s").describe("Largest body-rate command per axis"))
-        .var(real("thrust_accel_min", THRUST_ACCEL_MIN, "m/s2").parameter().start(d.thrust_accel_min).range(&lt::THRUST_ACCEL).describe("Lower bound of thrust_accel_cmd"))
-        .var(real("thrust_accel_max", THRUST_ACCEL_MAX, "m/s2").parameter().start(d.thrust_accel_max).range(&lt::THRUST_ACCEL).describe("Upper bound of thrust_accel_cmd (22.8 m/s2: full throttle of the rate loop, k_T = 0.43 / 9.81)"))
-        .var(real("gravity", GRAVITY, "m/s2").parameter().start(d.gravity).range(&lt::GRAVITY).describe("Gravity (down)"))
+    let (s, a, h) = (d.schedule, d.altitude_gains, d.hover);
+    info.set_start(SAMPLE_PERIOD, d.sample_period)
+        .set_starts(START_POSITION, d.start_position.as_slice())
+        .set_start(HEADING, d.heading)
+        .set_start(ALTITUDE, d.altitude)
+        .set_start(TRANSITION_START, s.transition_start)
+        .set_start(RAMP_DURATION, s.ramp_duration)
+        .set_start(LEVEL_DURATION, s.level_duration)
+        .set_start(RAMP_DURATION_BACK, s.ramp_duration_back)
+        .set_start(LEVEL_PITCH, s.level_pitch)
+        .set_start(ALTITUDE_KP, a.kp)
+        .set_start(ALTITUDE_KI, a.ki)
+        .set_start(ALTITUDE_KD, a.kd)
+        .set_start(ALTITUDE_INTEGRAL_LIMIT, a.integral_limit)
+        .set_start(POSITION_GAIN, h.position)
+        .set_start(VELOCITY_GAIN, h.velocity)
+        .set_start(VELOCITY_INTEGRAL_GAIN, h.velocity_integral)
+        .set_start(MAX_SPEED, h.max_speed)
+        .set_start(MAX_TILT, h.max_tilt)
+        .set_starts(ATTITUDE_GAIN, d.attitude.gain.as_slice())
+        .set_starts(MAX_RATE, d.attitude.max_rate.as_slice())
+        .set_start(THRUST_ACCEL_MIN, d.thrust_accel_min)
+        .set_start(THRUST_ACCEL_MAX, d.thrust_accel_max)
+        .set_start(GRAVITY, d.gravity)
 }
 
 fn read_params(v: &Values) -> LinearTransitionParams {
@@ -161,32 +256,7 @@ fn read_params(v: &Values) -> LinearTransitionParams {
 
 impl Unit for LinearTransitionUnit {
     fn model_info() -> ModelInfo {
-        let info = ModelInfo::new("linear_transition", ABOUT)
-            .var(
-                real("position", POSITION, "m")
-                    .input()
-                    .vector(3)
-                    .range(&limits::POSITION)
-                    .components(NED)
-                    .describe("Measured position, world NED"),
-            )
-            .var(
-                real("velocity", VELOCITY, "m/s")
-                    .input()
-                    .vector(3)
-                    .range(&limits::VELOCITY)
-                    .components(NED)
-                    .describe("Measured velocity, world NED"),
-            )
-            .var(
-                real("attitude", ATTITUDE, "1")
-                    .input()
-                    .starts(&[1.0, 0.0, 0.0, 0.0])
-                    .range(&limits::QUATERNION)
-                    .components(WXYZ)
-                    .describe("Measured attitude quaternion (w, x, y, z), body to world"),
-            );
-        declare_gains(declare_schedule(declare_outputs(info)))
+        set_defaults(ModelInfo::new("linear_transition", ABOUT).vars(VARIABLES))
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {

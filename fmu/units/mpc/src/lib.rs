@@ -3,69 +3,203 @@
 //! solves the QP (61) — the Riccati optimum when no bound binds, clarabel when one does — and
 //! holds the command (62) `u = u_d,0 − δu_0*` until the next sample.
 //!
-//! The preview inputs carry the same names and value references as the `flatness` outputs,
-//! row j = k + 1 holding the reference at `t + k·period`. A preview that is not yet there
-//! (all zero, as a master that starts every connector at 0.0 sends first, ARCHITECTURE.md §4.8) or
-//! not finite is not an error: the unit holds its last command (hover at the start) and
-//! reports `solver_status` 7 (with a warning, once, after the start time). A failed solve falls back to `u_d,0` clamped to the bounds
-//! with a warning; the command is never NaN.
+//! The preview inputs carry the same names and value references as the `flatness` outputs (one
+//! layout, [`preview`]), row j = k + 1 holding the reference at `t + k·period`. A preview that
+//! is not yet there (all zero, as a master that starts every connector at 0.0 sends first,
+//! ARCHITECTURE.md §4.8) or not finite is not an error: the unit holds its last command (hover
+//! at the start) and reports `solver_status` 7 (with a warning, once, after the start time). A
+//! failed solve falls back to `u_d,0` clamped to the bounds with a warning; the command is
+//! never NaN.
 
 use fmu_export::{
     DefaultExperiment, Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2,
-    integer, real,
 };
 use nalgebra::{Quaternion, UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_controllers::mpc::{
-    MAX_HORIZON, Mpc, MpcParams, NU, NX, PreviewPoint, QpPath, SolverStatus, State,
-};
-use vtol_models::limits;
+pub use vars::*;
+use vtol_controllers::mpc::{Mpc, MpcParams, NU, NX, PreviewPoint, SolverStatus, State};
 
-const POSITION: Vr = 0;
-const VELOCITY: Vr = 3;
-const ATTITUDE: Vr = 6;
-const WIND_ESTIMATE: Vr = 10;
-const THRUST_ACCEL_CMD: Vr = 20;
-const ANGULAR_VELOCITY_CMD: Vr = 21;
-const SOLVE_TIME: Vr = 24;
-const SOLVER_STATUS: Vr = 25;
-const ITERATIONS: Vr = 26;
-const QP_PATH: Vr = 27;
-/// Preview rows, as the `flatness` unit writes them (same value references).
-const ROWS: usize = MAX_HORIZON + 1;
-const PREVIEW_POSITION: Vr = 100;
-const PREVIEW_VELOCITY: Vr = 140;
-const PREVIEW_ATTITUDE: Vr = 180;
-const PREVIEW_THRUST_ACCEL: Vr = 240;
-const PREVIEW_ANGULAR_VELOCITY: Vr = 260;
-const HORIZON: Vr = 400;
-const PERIOD: Vr = 401;
-const MAX_ITER: Vr = 402;
-const Q_DIAG: Vr = 410;
-const R_DIAG: Vr = 420;
-const P_DIAG: Vr = 425;
-const THRUST_ACCEL_MIN: Vr = 435;
-const THRUST_ACCEL_MAX: Vr = 436;
-const ANGULAR_VELOCITY_MAX: Vr = 437;
-const RIGID_BODY: Vr = 450;
-const AERO: Vr = 480;
+/// The preview layout, the file of the `flatness` crate (compiled here: depending on that crate
+/// would link its `fmi2*` symbols into this library).
+#[path = "../../flatness/src/preview.rs"]
+pub mod preview;
 
-const XYZ: &[&str] = &["x", "y", "z"];
-const NED: &[&str] = &["north", "east", "down"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
-const ERROR_STATE: &[&str] = &[
-    "position north",
-    "position east",
-    "position down",
-    "velocity north",
-    "velocity east",
-    "velocity down",
-    "attitude x",
-    "attitude y",
-    "attitude z",
-];
-const INPUT: &[&str] = &["thrust_accel", "rate x", "rate y", "rate z"];
+/// The unit's variables, one declaration each; value references follow the order. The weights'
+/// and bounds' defaults (`MpcParams::honghu()`) are set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use super::preview;
+    use fmu_export::declare::{Span, Var, block, integer, real};
+    use vtol_controllers::mpc::{MAX_HORIZON, MpcParams, NU, NX};
+    use vtol_models::limits;
+
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const NED: &[&str] = &["north", "east", "down"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const HOVER: f64 = std::f64::consts::FRAC_1_SQRT_2;
+    const ERROR_STATE: &[&str] = &[
+        "position north",
+        "position east",
+        "position down",
+        "velocity north",
+        "velocity east",
+        "velocity down",
+        "attitude x",
+        "attitude y",
+        "attitude z",
+    ];
+    const INPUT: &[&str] = &["thrust_accel", "rate x", "rate y", "rate z"];
+    /// Every input: each step reads the state, the wind and the preview.
+    const INPUTS: &[Span] = &[
+        POSITION.span(),
+        VELOCITY.span(),
+        ATTITUDE.span(),
+        WIND_ESTIMATE.span(),
+        PREVIEW_POSITION.span(),
+        PREVIEW_VELOCITY.span(),
+        PREVIEW_ATTITUDE.span(),
+        PREVIEW_THRUST_ACCEL.span(),
+        PREVIEW_ANGULAR_VELOCITY.span(),
+    ];
+    /// A held output of the step.
+    const fn out(name: &'static str, unit: &'static str) -> Var {
+        real(name, unit).discrete_output().depends_on(INPUTS)
+    }
+
+    /// Measured position p, world NED
+    pub const POSITION: Var = real("position", "m")
+        .input()
+        .starts(&[0.0, 0.0, -50.0])
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Measured velocity v, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Measured attitude R as a quaternion (w, x, y, z), body to world
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[HOVER, 0.0, HOVER, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Surrogate wind w_bar of the preview (the same value as flatness.wind_estimate)
+    pub const WIND_ESTIMATE: Var = real("wind_estimate", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Commanded thrust acceleration a_T, eq. (62)
+    #[vr(20)]
+    pub const THRUST_ACCEL_CMD: Var =
+        out("thrust_accel_cmd", "m/s2").start(vtol_models::honghu::GRAVITY);
+    /// Commanded body rates omega, eq. (62)
+    pub const ANGULAR_VELOCITY_CMD: Var = out("angular_velocity_cmd", "rad/s")
+        .vector(3)
+        .components(XYZ);
+    /// Wall time of the last step (linearize, build, solve, command): a measurement, which varies
+    /// with the machine and its load; no other output depends on it (the unit sets no wall-clock
+    /// limit, clarabel stops on max_iter only)
+    pub const SOLVE_TIME: Var = out("solve_time", "s");
+    /// 0 solved, 1 almost solved (both used); fallbacks: 2 iteration limit, 3 time limit (not
+    /// with this unit, which sets none), 4 solver failed, 5 non-finite solution, 6 non-finite
+    /// state, 7 preview missing or invalid
+    pub const SOLVER_STATUS: Var = integer("solver_status", 0)
+        .discrete_output()
+        .depends_on(INPUTS);
+    /// clarabel interior-point iterations of the last step (0 on the Riccati path)
+    pub const ITERATIONS: Var = integer("iterations", 0)
+        .discrete_output()
+        .depends_on(INPUTS);
+    /// 0 Riccati (no bound active: the exact QP optimum), 1 clarabel (a bound active), 2 no QP
+    /// (fallback)
+    pub const QP_PATH: Var = integer("qp_path", 0).discrete_output().depends_on(INPUTS);
+    /// Preview from flatness: row j is p_d at t + (j-1) period
+    #[vr(preview::POSITION.vr)]
+    pub const PREVIEW_POSITION: Var = preview::POSITION.input().range(&limits::POSITION);
+    /// Preview from flatness: row j is v_d at t + (j-1) period
+    #[vr(preview::VELOCITY.vr)]
+    pub const PREVIEW_VELOCITY: Var = preview::VELOCITY.input().range(&limits::VELOCITY);
+    /// Preview from flatness: row j is R_d as a quaternion at t + (j-1) period
+    #[vr(preview::ATTITUDE.vr)]
+    pub const PREVIEW_ATTITUDE: Var = preview::ATTITUDE.input().range(&limits::QUATERNION);
+    /// Preview from flatness: entry j is a_T,d at t + (j-1) period
+    #[vr(preview::THRUST_ACCEL.vr)]
+    pub const PREVIEW_THRUST_ACCEL: Var =
+        preview::THRUST_ACCEL.input().range(&limits::ACCELERATION);
+    /// Preview from flatness: row j is omega_d at t + (j-1) period
+    #[vr(preview::ANGULAR_VELOCITY.vr)]
+    pub const PREVIEW_ANGULAR_VELOCITY: Var = preview::ANGULAR_VELOCITY
+        .input()
+        .range(&limits::ANGULAR_VELOCITY);
+    const _: () = assert!(
+        preview::is_layout(&[
+            PREVIEW_POSITION,
+            PREVIEW_VELOCITY,
+            PREVIEW_ATTITUDE,
+            PREVIEW_THRUST_ACCEL,
+            PREVIEW_ANGULAR_VELOCITY,
+        ]),
+        "the preview inputs are not at the value references of the preview layout"
+    );
+    /// Horizon N (paper: 12); uses preview rows 1..N
+    #[vr(400)]
+    pub const HORIZON: Var = integer("horizon", 0).min(1.0).max(MAX_HORIZON as f64);
+    /// Sample period and step of the discretization (61) (paper: 0.01 s); must equal
+    /// flatness.preview_step
+    pub const PERIOD: Var = real("period", "s")
+        .parameter()
+        .range(&limits::SAMPLE_PERIOD);
+    /// clarabel iteration limit; beyond it the command falls back to the reference input
+    pub const MAX_ITER: Var = integer("max_iter", 0)
+        .min(1.0)
+        .max(*MpcParams::MAX_ITER.end() as f64);
+    /// Diagonal of the stage weight Q on (dp, dv, dtheta), sec. 8.1
+    #[vr(410)]
+    pub const Q_DIAG: Var = real("q_diag", "1")
+        .parameter()
+        .vector(NX as u32)
+        .range(&MpcParams::WEIGHT)
+        .components(ERROR_STATE);
+    /// Diagonal of the input weight R on (da_T, domega), sec. 8.1; > 0
+    #[vr(420)]
+    pub const R_DIAG: Var = real("r_diag", "1")
+        .parameter()
+        .vector(NU as u32)
+        .range(&MpcParams::INPUT_WEIGHT)
+        .components(INPUT);
+    /// Diagonal of the terminal weight P_N (paper: P_N = Q)
+    #[vr(425)]
+    pub const P_DIAG: Var = real("p_diag", "1")
+        .parameter()
+        .vector(NX as u32)
+        .range(&MpcParams::WEIGHT)
+        .components(ERROR_STATE);
+    /// Lower bound on the a_T command; must be < thrust_accel_max
+    #[vr(435)]
+    pub const THRUST_ACCEL_MIN: Var = real("thrust_accel_min", "m/s2")
+        .parameter()
+        .range(&limits::ACCELERATION);
+    /// Upper bound on the a_T command (full throttle: g / hover throttle)
+    pub const THRUST_ACCEL_MAX: Var = real("thrust_accel_max", "m/s2")
+        .parameter()
+        .range(&limits::ACCELERATION);
+    /// Bound on each body-rate command, |omega_i| <= max
+    pub const ANGULAR_VELOCITY_MAX: Var = real("angular_velocity_max", "rad/s")
+        .parameter()
+        .vector(3)
+        .min(1e-3)
+        .max(*limits::ANGULAR_VELOCITY.end())
+        .components(XYZ)
+        .display_unit("deg/s");
+    /// mass, inertia[3], inertia_products[3], gravity[3] (unit_params::rigid_body)
+    #[vr(450)]
+    pub const RIGID_BODY: Var = block(unit_params::rigid_body::VARIABLES);
+    /// air_density … drag_scale, coefficient_table at +10 (unit_params::aero)
+    #[vr(480)]
+    pub const AERO: Var = block(unit_params::aero::VARIABLES);
+}
 
 #[derive(Clone, Serialize, Deserialize)]
 pub struct MpcUnit {
@@ -83,53 +217,27 @@ pub struct MpcUnit {
     warned_solve: bool,
 }
 
-fn inputs() -> Vec<Vr> {
-    let mut v: Vec<Vr> = (POSITION..WIND_ESTIMATE + 3).collect();
-    for (base, width) in [
-        (PREVIEW_POSITION, 3),
-        (PREVIEW_VELOCITY, 3),
-        (PREVIEW_ATTITUDE, 4),
-        (PREVIEW_THRUST_ACCEL, 1),
-        (PREVIEW_ANGULAR_VELOCITY, 3),
-    ] {
-        v.extend(base..base + (width * ROWS) as Vr);
-    }
-    v
-}
-
 impl Unit for MpcUnit {
     fn model_info() -> ModelInfo {
         let p = MpcParams::honghu();
-        let deps = inputs();
         let info = ModelInfo::new(
             "mpc",
             "On-manifold MPC of the tail-sitter (Lu et al. 2023, sec. 7, eq. (54)-(62)): thrust acceleration and body-rate commands from the state and the flatness preview, 100 Hz",
         )
-        .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).range(&limits::POSITION).components(NED).describe("Measured position p, world NED"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Measured velocity v, world NED"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[std::f64::consts::FRAC_1_SQRT_2, 0.0, std::f64::consts::FRAC_1_SQRT_2, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Measured attitude R as a quaternion (w, x, y, z), body to world"))
-        .var(real("wind_estimate", WIND_ESTIMATE, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Surrogate wind w_bar of the preview (the same value as flatness.wind_estimate)"))
-        .var(real("preview_position", PREVIEW_POSITION, "m").input().matrix(ROWS, 3).range(&limits::POSITION).components(NED).describe("Preview from flatness: row j is p_d at t + (j-1) period"))
-        .var(real("preview_velocity", PREVIEW_VELOCITY, "m/s").input().matrix(ROWS, 3).range(&limits::VELOCITY).components(NED).describe("Preview from flatness: row j is v_d at t + (j-1) period"))
-        .var(real("preview_attitude", PREVIEW_ATTITUDE, "1").input().matrix(ROWS, 4).range(&limits::QUATERNION).components(WXYZ).describe("Preview from flatness: row j is R_d as a quaternion at t + (j-1) period"))
-        .var(real("preview_thrust_accel", PREVIEW_THRUST_ACCEL, "m/s2").input().vector(ROWS).range(&limits::ACCELERATION).describe("Preview from flatness: entry j is a_T,d at t + (j-1) period"))
-        .var(real("preview_angular_velocity", PREVIEW_ANGULAR_VELOCITY, "rad/s").input().matrix(ROWS, 3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("Preview from flatness: row j is omega_d at t + (j-1) period"))
-        .var(real("thrust_accel_cmd", THRUST_ACCEL_CMD, "m/s2").discrete_output().start(vtol_models::honghu::GRAVITY).depends_on(deps.clone()).describe("Commanded thrust acceleration a_T, eq. (62)"))
-        .var(real("angular_velocity_cmd", ANGULAR_VELOCITY_CMD, "rad/s").discrete_output().vector(3).components(XYZ).depends_on(deps.clone()).describe("Commanded body rates omega, eq. (62)"))
-        .var(real("solve_time", SOLVE_TIME, "s").discrete_output().depends_on(deps.clone()).describe("Wall time of the last step (linearize, build, solve, command): a measurement, which varies with the machine and its load; no other output depends on it (the unit sets no wall-clock limit, clarabel stops on max_iter only)"))
-        .var(integer("solver_status", SOLVER_STATUS, 0).discrete_output().depends_on(deps.clone()).describe("0 solved, 1 almost solved (both used); fallbacks: 2 iteration limit, 3 time limit (not with this unit, which sets none), 4 solver failed, 5 non-finite solution, 6 non-finite state, 7 preview missing or invalid"))
-        .var(integer("iterations", ITERATIONS, 0).discrete_output().depends_on(deps.clone()).describe("clarabel interior-point iterations of the last step (0 on the Riccati path)"))
-        .var(integer("qp_path", QP_PATH, 0).discrete_output().depends_on(deps).describe("0 Riccati (no bound active: the exact QP optimum), 1 clarabel (a bound active), 2 no QP (fallback)"))
-        .var(integer("horizon", HORIZON, p.horizon as i32).min(1.0).max(MAX_HORIZON as f64).describe("Horizon N (paper: 12); uses preview rows 1..N"))
-        .var(real("period", PERIOD, "s").parameter().start(p.dt).range(&limits::SAMPLE_PERIOD).describe("Sample period and step of the discretization (61) (paper: 0.01 s); must equal flatness.preview_step"))
-        .var(integer("max_iter", MAX_ITER, p.max_iter as i32).min(1.0).max(f64::from(*MpcParams::MAX_ITER.end())).describe("clarabel iteration limit; beyond it the command falls back to the reference input"))
-        .var(real("q_diag", Q_DIAG, "1").parameter().starts(&p.q_diag).range(&MpcParams::WEIGHT).components(ERROR_STATE).describe("Diagonal of the stage weight Q on (dp, dv, dtheta), sec. 8.1"))
-        .var(real("r_diag", R_DIAG, "1").parameter().starts(&p.r_diag).range(&MpcParams::INPUT_WEIGHT).components(INPUT).describe("Diagonal of the input weight R on (da_T, domega), sec. 8.1; > 0"))
-        .var(real("p_diag", P_DIAG, "1").parameter().starts(&p.p_diag).range(&MpcParams::WEIGHT).components(ERROR_STATE).describe("Diagonal of the terminal weight P_N (paper: P_N = Q)"))
-        .var(real("thrust_accel_min", THRUST_ACCEL_MIN, "m/s2").parameter().start(p.u_min[0]).range(&limits::ACCELERATION).describe("Lower bound on the a_T command; must be < thrust_accel_max"))
-        .var(real("thrust_accel_max", THRUST_ACCEL_MAX, "m/s2").parameter().start(p.u_max[0]).range(&limits::ACCELERATION).describe("Upper bound on the a_T command (full throttle: g / hover throttle)"))
-        .var(real("angular_velocity_max", ANGULAR_VELOCITY_MAX, "rad/s").parameter().starts(&p.u_max[1..]).min(1e-3).max(*limits::ANGULAR_VELOCITY.end()).components(XYZ).display_unit("deg/s").describe("Bound on each body-rate command, |omega_i| <= max"))
-        .experiment(DefaultExperiment { stop_time: 10.0, ..Default::default() });
+        .vars(VARIABLES)
+        .set_start(HORIZON, p.horizon as f64)
+        .set_start(PERIOD, p.dt)
+        .set_start(MAX_ITER, f64::from(p.max_iter))
+        .set_starts(Q_DIAG, &p.q_diag)
+        .set_starts(R_DIAG, &p.r_diag)
+        .set_starts(P_DIAG, &p.p_diag)
+        .set_start(THRUST_ACCEL_MIN, p.u_min[0])
+        .set_start(THRUST_ACCEL_MAX, p.u_max[0])
+        .set_starts(ANGULAR_VELOCITY_MAX, &p.u_max[1..])
+        .experiment(DefaultExperiment {
+            stop_time: 10.0,
+            ..Default::default()
+        });
         let info = unit_params::rigid_body::declare(info, RIGID_BODY);
         unit_params::aero::declare(info, AERO)
     }
@@ -154,7 +262,7 @@ impl Unit for MpcUnit {
         Ok(MpcUnit {
             mpc,
             clock: SampleClock::new(setup.start_time, params.dt),
-            preview: Vec::with_capacity(ROWS),
+            preview: Vec::with_capacity(preview::ROWS as usize),
             start_time: setup.start_time,
             start_retry: false,
             warned_attitude: false,
@@ -197,18 +305,17 @@ impl MpcUnit {
     /// Reads rows 1..=N of the preview; empty if any attitude is missing.
     fn read_preview(&mut self, v: &Values) {
         self.preview.clear();
-        for j in 0..self.mpc.params().horizon {
-            let r = j as Vr;
-            let Some(attitude) = preview_attitude(v, PREVIEW_ATTITUDE + 4 * r) else {
+        for j in 0..self.mpc.params().horizon as u32 {
+            let Some(attitude) = preview_attitude(v, PREVIEW_ATTITUDE.row(j)) else {
                 self.preview.clear();
                 return;
             };
             self.preview.push(PreviewPoint {
-                position: Vector3::from(v.array::<3>(PREVIEW_POSITION + 3 * r)),
-                velocity: Vector3::from(v.array::<3>(PREVIEW_VELOCITY + 3 * r)),
+                position: Vector3::from(v.array::<3>(PREVIEW_POSITION.row(j))),
+                velocity: Vector3::from(v.array::<3>(PREVIEW_VELOCITY.row(j))),
                 attitude,
-                thrust_accel: v.real(PREVIEW_THRUST_ACCEL + r),
-                angular_velocity: Vector3::from(v.array::<3>(PREVIEW_ANGULAR_VELOCITY + 3 * r)),
+                thrust_accel: v.real(PREVIEW_THRUST_ACCEL.at_index(j)),
+                angular_velocity: Vector3::from(v.array::<3>(PREVIEW_ANGULAR_VELOCITY.row(j))),
             });
         }
     }
@@ -227,37 +334,23 @@ impl MpcUnit {
             SolverStatus::Solved | SolverStatus::AlmostSolved => {}
             SolverStatus::InvalidPreview if self.start_retry => {}
             SolverStatus::InvalidPreview => {
-                if !self.warned_preview {
-                    log.warning(&format!(
-                        "preview missing, zero or not finite at t = {} s; holding the last command (reported once)",
-                        t
-                    ));
-                    self.warned_preview = true;
-                }
+                let message = format!(
+                    "preview missing, zero or not finite at t = {t} s; holding the last command"
+                );
+                unit_params::warn_once(&mut self.warned_preview, log, &message);
             }
             status => {
-                if !self.warned_solve {
-                    log.warning(&format!(
-                        "MPC step at t = {} s: {status:?}; commanding the reference input (reported once)",
-                        t
-                    ));
-                    self.warned_solve = true;
-                }
+                let message =
+                    format!("MPC step at t = {t} s: {status:?}; commanding the reference input");
+                unit_params::warn_once(&mut self.warned_solve, log, &message);
             }
         }
         v.set_real(THRUST_ACCEL_CMD, cmd.thrust_accel);
         v.set_array(ANGULAR_VELOCITY_CMD, cmd.angular_velocity.as_slice());
         v.set_real(SOLVE_TIME, cmd.solve_time_s);
-        v.set_integer(SOLVER_STATUS, cmd.status.code());
+        v.set_integer(SOLVER_STATUS, cmd.status as i32);
         v.set_integer(ITERATIONS, cmd.iterations as i32);
-        v.set_integer(
-            QP_PATH,
-            match cmd.path {
-                QpPath::Unconstrained => 0,
-                QpPath::Clarabel => 1,
-                QpPath::Skipped => 2,
-            },
-        );
+        v.set_integer(QP_PATH, cmd.path as i32);
     }
 }
 

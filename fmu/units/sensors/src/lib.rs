@@ -4,36 +4,140 @@
 //! at the vehicle). The noise of sample k is a pure function of (seed, k), so CS, ME and reruns agree; zero σ
 //! passes the truth through.
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, export_fmi2, integer, real,
-};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_models::limits;
+use vars::*;
 use vtol_models::rigid_body::RigidBodyState;
 use vtol_models::sensors::{Sensor, SensorParams};
 
-const POSITION: Vr = 0;
-const VELOCITY: Vr = 3;
-const ATTITUDE: Vr = 6;
-const ANGULAR_VELOCITY: Vr = 10;
-const OUT: Vr = 20;
-const POSITION_STD: Vr = 40;
-const VELOCITY_STD: Vr = 41;
-const ATTITUDE_STD: Vr = 42;
-const ANGULAR_VELOCITY_STD: Vr = 43;
-const SEED: Vr = 44;
-const SAMPLE_PERIOD: Vr = 45;
-const CORRELATION_TIME: Vr = 46;
-const AIRSPEED_STD: Vr = 47;
-const AIRSPEED_BIAS: Vr = 48;
-const WIND: Vr = 50;
-const AIRSPEED_MEASURED: Vr = 33;
+/// The unit's variables, one declaration each; value references follow the order.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, integer, real};
+    use vtol_models::limits;
 
-const NED: &[&str] = &["north", "east", "down"];
-const XYZ: &[&str] = &["x", "y", "z"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const NED: &[&str] = &["north", "east", "down"];
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const HOVER: f64 = std::f64::consts::FRAC_1_SQRT_2;
+    /// The true rigid-body state, what every measured state depends on.
+    const STATE: &[Span] = &[
+        POSITION.span(),
+        VELOCITY.span(),
+        ATTITUDE.span(),
+        ANGULAR_VELOCITY.span(),
+    ];
+
+    /// True position, world NED
+    pub const POSITION: Var = real("position", "m")
+        .input()
+        .starts(&[0.0, 0.0, -50.0])
+        .range(&limits::POSITION)
+        .components(NED);
+    /// True velocity, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// True attitude quaternion (w, x, y, z), body to world
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[HOVER, 0.0, HOVER, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// True body angular velocity
+    pub const ANGULAR_VELOCITY: Var = real("angular_velocity", "rad/s")
+        .input()
+        .vector(3)
+        .range(&limits::ANGULAR_VELOCITY)
+        .components(XYZ);
+    /// Measured position
+    #[vr(20)]
+    pub const POSITION_MEASURED: Var = real("position_measured", "m")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(STATE);
+    /// Measured velocity
+    pub const VELOCITY_MEASURED: Var = real("velocity_measured", "m/s")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(STATE);
+    /// Measured attitude q Exp(n), unit quaternion
+    pub const ATTITUDE_MEASURED: Var = real("attitude_measured", "1")
+        .discrete_output()
+        .vector(4)
+        .components(WXYZ)
+        .depends_on(STATE);
+    /// Measured body rates
+    pub const ANGULAR_VELOCITY_MEASURED: Var = real("angular_velocity_measured", "rad/s")
+        .discrete_output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(STATE);
+    /// Pitot reading: airspeed along the nose x_b, x_b . (v - w), plus bias and noise (signed;
+    /// meaningless for flow from behind)
+    pub const AIRSPEED_MEASURED: Var = real("airspeed_measured", "m/s")
+        .discrete_output()
+        .depends_on(&[VELOCITY.span(), ATTITUDE.span(), WIND.span()]);
+    /// Position noise sigma per axis (nominal profile 0.02)
+    #[vr(40)]
+    pub const POSITION_STD: Var = real("position_std", "m")
+        .parameter()
+        .start(0.0)
+        .range(&limits::NOISE_STD);
+    /// Velocity noise sigma per axis (nominal 0.05)
+    pub const VELOCITY_STD: Var = real("velocity_std", "m/s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::NOISE_STD);
+    /// Attitude noise sigma per body axis (nominal 0.5 deg)
+    pub const ATTITUDE_STD: Var = real("attitude_std", "rad")
+        .parameter()
+        .start(0.0)
+        .range(&limits::NOISE_STD)
+        .display_unit("deg");
+    /// Body-rate noise sigma per axis (nominal 0.5 deg/s)
+    pub const ANGULAR_VELOCITY_STD: Var = real("angular_velocity_std", "rad/s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::NOISE_STD)
+        .display_unit("deg/s");
+    /// Noise seed: same seed, same noise
+    pub const SEED: Var = integer("seed", 1).min(0.0).max(i32::MAX as f64);
+    /// Sample period of the measurement
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .start(0.001)
+        .range(&limits::SAMPLE_PERIOD);
+    /// Correlation time of the noise (first-order Gauss-Markov, the error of a state estimate);
+    /// 0 = white
+    pub const CORRELATION_TIME: Var = real("correlation_time", "s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::FILTER_TIME_CONSTANT);
+    /// Airspeed noise sigma (nominal 0.2)
+    pub const AIRSPEED_STD: Var = real("airspeed_std", "m/s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::NOISE_STD);
+    /// Constant bias of the airspeed reading
+    pub const AIRSPEED_BIAS: Var = real("airspeed_bias", "m/s")
+        .parameter()
+        .start(0.0)
+        .range(&limits::WIND);
+    /// True wind at the vehicle, world NED (from the wind unit; the pitot reads the airspeed in
+    /// it)
+    #[vr(50)]
+    pub const WIND: Var = real("wind", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Sensors {
@@ -46,29 +150,11 @@ pub struct Sensors {
 
 impl Unit for Sensors {
     fn model_info() -> ModelInfo {
-        let inputs: Vec<Vr> = (POSITION..ANGULAR_VELOCITY + 3).collect();
-        let air_inputs: Vec<Vr> = (VELOCITY..ATTITUDE + 4).chain(WIND..WIND + 3).collect();
-        let hover = std::f64::consts::FRAC_1_SQRT_2;
-        ModelInfo::new("sensors", "State measurement for the controllers: sampled, with seeded Gaussian noise")
-            .var(real("position", POSITION, "m").input().starts(&[0.0, 0.0, -50.0]).range(&limits::POSITION).components(NED).describe("True position, world NED"))
-            .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("True velocity, world NED"))
-            .var(real("attitude", ATTITUDE, "1").input().starts(&[hover, 0.0, hover, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("True attitude quaternion (w, x, y, z), body to world"))
-            .var(real("angular_velocity", ANGULAR_VELOCITY, "rad/s").input().vector(3).range(&limits::ANGULAR_VELOCITY).components(XYZ).describe("True body angular velocity"))
-            .var(real("position_measured", OUT, "m").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe("Measured position"))
-            .var(real("velocity_measured", OUT + 3, "m/s").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe("Measured velocity"))
-            .var(real("attitude_measured", OUT + 6, "1").discrete_output().vector(4).components(WXYZ).depends_on(inputs.clone()).describe("Measured attitude q Exp(n), unit quaternion"))
-            .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("True wind at the vehicle, world NED (from the wind unit; the pitot reads the airspeed in it)"))
-            .var(real("angular_velocity_measured", OUT + 10, "rad/s").discrete_output().vector(3).components(XYZ).depends_on(inputs).describe("Measured body rates"))
-            .var(real("airspeed_measured", AIRSPEED_MEASURED, "m/s").discrete_output().depends_on(air_inputs).describe("Pitot reading: airspeed along the nose x_b, x_b . (v - w), plus bias and noise (signed; meaningless for flow from behind)"))
-            .var(real("position_std", POSITION_STD, "m").parameter().start(0.0).range(&limits::NOISE_STD).describe("Position noise sigma per axis (nominal profile 0.02)"))
-            .var(real("velocity_std", VELOCITY_STD, "m/s").parameter().start(0.0).range(&limits::NOISE_STD).describe("Velocity noise sigma per axis (nominal 0.05)"))
-            .var(real("attitude_std", ATTITUDE_STD, "rad").parameter().start(0.0).range(&limits::NOISE_STD).display_unit("deg").describe("Attitude noise sigma per body axis (nominal 0.5 deg)"))
-            .var(real("angular_velocity_std", ANGULAR_VELOCITY_STD, "rad/s").parameter().start(0.0).range(&limits::NOISE_STD).display_unit("deg/s").describe("Body-rate noise sigma per axis (nominal 0.5 deg/s)"))
-            .var(integer("seed", SEED, 1).min(0.0).max(i32::MAX.into()).describe("Noise seed: same seed, same noise"))
-            .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(0.001).range(&limits::SAMPLE_PERIOD).describe("Sample period of the measurement"))
-            .var(real("airspeed_std", AIRSPEED_STD, "m/s").parameter().start(0.0).range(&limits::NOISE_STD).describe("Airspeed noise sigma (nominal 0.2)"))
-            .var(real("airspeed_bias", AIRSPEED_BIAS, "m/s").parameter().start(0.0).range(&limits::WIND).describe("Constant bias of the airspeed reading"))
-            .var(real("correlation_time", CORRELATION_TIME, "s").parameter().start(0.0).range(&limits::FILTER_TIME_CONSTANT).describe("Correlation time of the noise (first-order Gauss-Markov, the error of a state estimate); 0 = white"))
+        ModelInfo::new(
+            "sensors",
+            "State measurement for the controllers: sampled, with seeded Gaussian noise",
+        )
+        .vars(VARIABLES)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -119,10 +205,10 @@ impl Sensors {
             .sensor
             .measure_with_airspeed(self.clock.samples(), &truth, &wind);
         let q = m.attitude.quaternion();
-        v.set_array(OUT, m.position.as_slice());
-        v.set_array(OUT + 3, m.velocity.as_slice());
-        v.set_array(OUT + 6, &[q.w, q.i, q.j, q.k]);
-        v.set_array(OUT + 10, m.angular_velocity.as_slice());
+        v.set_array(POSITION_MEASURED, m.position.as_slice());
+        v.set_array(VELOCITY_MEASURED, m.velocity.as_slice());
+        v.set_array(ATTITUDE_MEASURED, &[q.w, q.i, q.j, q.k]);
+        v.set_array(ANGULAR_VELOCITY_MEASURED, m.angular_velocity.as_slice());
         v.set_real(AIRSPEED_MEASURED, airspeed);
     }
 }

@@ -4,35 +4,130 @@
 //! driving the APC 13×10E in the axial airspeed its `velocity`, `attitude` and `wind` inputs
 //! give. States: the four rotor speeds.
 
-use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, real};
-use nalgebra::Vector3;
+use fmu_export::{DualValues, Error, Log, ModelInfo, Setup, Store, Unit, Values, export_fmi2};
+use nalgebra::{UnitQuaternion, Vector3};
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
+use vars::*;
+use vtol_models::honghu;
 use vtol_models::propulsion::{self, PropulsionModel, rotor_speed_for_thrust};
-use vtol_models::{honghu, limits};
 
-const MOTOR_COMMAND: Vr = 0;
-const VELOCITY: Vr = 4;
-const WIND: Vr = 7;
-const ROTOR_SPEED: Vr = 10;
-const THRUST: Vr = 14;
-const TORQUE: Vr = 15;
-const DERIVATIVES: Vr = 20;
-const ATTITUDE: Vr = 24;
-const ROTOR_THRUST: Vr = 28;
-const ROTOR_TORQUE: Vr = 32;
-const ADVANCE_RATIO: Vr = 36;
-/// time_constant … spin (unit_params::propulsion, shared with the rate controller's mixer).
-const PROPULSION: Vr = 40;
-const MOTOR_CURRENT: Vr = 60;
-const AXIAL_AIRSPEED: Vr = 64;
-const INITIAL_THRUST: Vr = 66;
-/// model, motor and propeller constants (unit_params::motor_propeller).
-const MOTOR_PROPELLER: Vr = 70;
+/// The unit's variables, one declaration each; value references follow the order. The rotor
+/// speeds' default is the hover of `PropulsionModel::honghu()`, set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, block, real};
+    use vtol_models::{honghu, limits};
 
-const XYZ: &[&str] = &["x", "y", "z"];
-const NED: &[&str] = &["north", "east", "down"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const XYZ: &[&str] = &["x", "y", "z"];
+    const NED: &[&str] = &["north", "east", "down"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    const HOVER: f64 = std::f64::consts::FRAC_1_SQRT_2;
+    /// The inputs that give the axial airspeed.
+    const AIR: &[Span] = &[VELOCITY.span(), WIND.span(), ATTITUDE.span()];
+    /// The rotor loads: the speeds in the axial airflow.
+    const LOADS: &[Span] = &[
+        ROTOR_SPEED.span(),
+        VELOCITY.span(),
+        WIND.span(),
+        ATTITUDE.span(),
+    ];
+    /// Everything the motors and rotors see: speeds, airflow and throttle.
+    const ALL: &[Span] = &[
+        ROTOR_SPEED.span(),
+        VELOCITY.span(),
+        WIND.span(),
+        ATTITUDE.span(),
+        MOTOR_COMMAND.span(),
+    ];
+
+    /// Throttle of each motor, 0..1 (clamped): motor voltage = throttle supply_voltage (model
+    /// 1); steady thrust linear in it (model 0)
+    pub const MOTOR_COMMAND: Var = real("motor_command", "1")
+        .input()
+        .starts(&[honghu::HOVER_THROTTLE; 4]);
+    /// Vehicle velocity v, world NED (axial airspeed x_b . (v - w); model 1)
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Wind velocity w, world NED (model 1)
+    pub const WIND: Var = real("wind", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Rotor speed; start value = initial speed (default: hover of model 1 in still air),
+    /// overridden when initial_thrust > 0
+    pub const ROTOR_SPEED: Var = real("rotor_speed", "rad/s")
+        .state_output()
+        .vector(4)
+        .range(&limits::ROTOR_SPEED)
+        .display_unit("rpm")
+        .nominal(500.0);
+    /// Total thrust along the body x axis
+    pub const THRUST: Var = real("thrust", "N").output().depends_on(LOADS);
+    /// Propulsion torque about the centre of mass, body frame: arm moments of the thrusts plus
+    /// each motor's reaction torque (model 1: the shaft torque Q + J_r dw/dt)
+    pub const TORQUE: Var = real("torque", "N.m")
+        .output()
+        .vector(3)
+        .components(XYZ)
+        .depends_on(ALL);
+    /// Rotor acceleration: (K_t (I - I_0) - Q) / J_r (model 1); (w_max sqrt(u) - w)/tau_m
+    /// (model 0)
+    #[vr(20)]
+    pub const DER_ROTOR_SPEED: Var = real("der(rotor_speed)", "rad/s2")
+        .derivative_of(ROTOR_SPEED)
+        .depends_on(ALL);
+    /// Attitude quaternion (w, x, y, z), body to world (model 1)
+    // By number, not after `der(rotor_speed)`: that depends on it (a const cycle otherwise).
+    #[vr(24)]
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[HOVER, 0.0, HOVER, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Thrust of each rotor along x_b (negative when windmilling)
+    pub const ROTOR_THRUST: Var = real("rotor_thrust", "N")
+        .output()
+        .vector(4)
+        .depends_on(LOADS);
+    /// Aerodynamic torque of each propeller, opposing its rotation (negative: the air drives
+    /// it)
+    pub const ROTOR_TORQUE: Var = real("rotor_torque", "N.m")
+        .output()
+        .vector(4)
+        .depends_on(LOADS);
+    /// Advance ratio J = V/(n D) of each rotor (0 for V <= 0, capped at 100 for a stopped
+    /// rotor)
+    pub const ADVANCE_RATIO: Var = real("advance_ratio", "1")
+        .output()
+        .vector(4)
+        .depends_on(LOADS);
+    /// time_constant … spin (shared with the rate controller's mixer)
+    #[vr(40)]
+    pub const PROPULSION: Var = block(unit_params::propulsion::VARIABLES);
+    /// Current of each motor (negative: regenerative braking); 0 in model 0
+    #[vr(60)]
+    pub const MOTOR_CURRENT: Var = real("motor_current", "A")
+        .output()
+        .vector(4)
+        .depends_on(ALL);
+    /// Airspeed along the thrust axis x_b . (v - w)
+    pub const AXIAL_AIRSPEED: Var = real("axial_airspeed", "m/s").output().depends_on(AIR);
+    /// Total thrust along x_b to start from: when > 0, initialization sets all four rotor
+    /// speeds to the steady speed at which each rotor gives initial_thrust/4 at the axial
+    /// airspeed of the inputs at the start (overriding the rotor_speed start values); 0 = off
+    #[vr(66)]
+    pub const INITIAL_THRUST: Var = real("initial_thrust", "N")
+        .parameter()
+        .start(0.0)
+        .range(&limits::THRUST);
+    /// model, motor and propeller constants
+    #[vr(70)]
+    pub const MOTOR_PROPELLER: Var = block(unit_params::motor_propeller::VARIABLES);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Propulsion {
@@ -61,32 +156,12 @@ impl Unit for Propulsion {
             honghu::MASS * honghu::GRAVITY / 4.0,
             0.0,
         );
-        let speeds = || ROTOR_SPEED..ROTOR_SPEED + 4;
-        let air = || (VELOCITY..WIND + 3).chain(ATTITUDE..ATTITUDE + 4);
-        let all = || {
-            speeds()
-                .chain(air())
-                .chain(MOTOR_COMMAND..MOTOR_COMMAND + 4)
-        };
-        let hover_attitude = std::f64::consts::FRAC_1_SQRT_2;
         let info = ModelInfo::new(
             "tailsitter_propulsion",
             "Tail-sitter propulsion: four rotors, thrust along x_b and torque about the centre of mass. model 1 (default): DC motor (MN5006 KV450 on 6S) driving the APC 13x10E in axial flow, C_T(J), C_P(J) from APC's data continued into windmilling; model 0: first-order lag, T = k_f w^2, Q = k_m w^2",
         )
-        .var(real("motor_command", MOTOR_COMMAND, "1").input().starts(&[honghu::HOVER_THROTTLE; 4]).describe("Throttle of each motor, 0..1 (clamped): motor voltage = throttle supply_voltage (model 1); steady thrust linear in it (model 0)"))
-        .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Vehicle velocity v, world NED (axial airspeed x_b . (v - w); model 1)"))
-        .var(real("wind", WIND, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Wind velocity w, world NED (model 1)"))
-        .var(real("attitude", ATTITUDE, "1").input().starts(&[hover_attitude, 0.0, hover_attitude, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Attitude quaternion (w, x, y, z), body to world (model 1)"))
-        .var(real("rotor_speed", ROTOR_SPEED, "rad/s").state_output().starts(&[hover; 4]).range(&limits::ROTOR_SPEED).depends_on(speeds()).display_unit("rpm").nominal(500.0).describe("Rotor speed; start value = initial speed (default: hover of model 1 in still air), overridden when initial_thrust > 0"))
-        .var(real("thrust", THRUST, "N").output().depends_on(speeds().chain(air())).describe("Total thrust along the body x axis"))
-        .var(real("torque", TORQUE, "N.m").output().vector(3).components(XYZ).depends_on(all()).describe("Propulsion torque about the centre of mass, body frame: arm moments of the thrusts plus each motor's reaction torque (model 1: the shaft torque Q + J_r dw/dt)"))
-        .var(real("der(rotor_speed)", DERIVATIVES, "rad/s2").derivative_of(ROTOR_SPEED).vector(4).depends_on(all()).describe("Rotor acceleration: (K_t (I - I_0) - Q) / J_r (model 1); (w_max sqrt(u) - w)/tau_m (model 0)"))
-        .var(real("rotor_thrust", ROTOR_THRUST, "N").output().vector(4).depends_on(speeds().chain(air())).describe("Thrust of each rotor along x_b (negative when windmilling)"))
-        .var(real("rotor_torque", ROTOR_TORQUE, "N.m").output().vector(4).depends_on(speeds().chain(air())).describe("Aerodynamic torque of each propeller, opposing its rotation (negative: the air drives it)"))
-        .var(real("advance_ratio", ADVANCE_RATIO, "1").output().vector(4).depends_on(speeds().chain(air())).describe("Advance ratio J = V/(n D) of each rotor (0 for V <= 0, capped at 100 for a stopped rotor)"))
-        .var(real("motor_current", MOTOR_CURRENT, "A").output().vector(4).depends_on(all()).describe("Current of each motor (negative: regenerative braking); 0 in model 0"))
-        .var(real("axial_airspeed", AXIAL_AIRSPEED, "m/s").output().depends_on(air()).describe("Airspeed along the thrust axis x_b . (v - w)"))
-        .var(real("initial_thrust", INITIAL_THRUST, "N").parameter().start(0.0).range(&limits::THRUST).describe("Total thrust along x_b to start from: when > 0, initialization sets all four rotor speeds to the steady speed at which each rotor gives initial_thrust/4 at the axial airspeed of the inputs at the start (overriding the rotor_speed start values); 0 = off"))
+        .vars(VARIABLES)
+        .set_starts(ROTOR_SPEED, &[hover; 4])
         .max_internal_step(1e-3);
         let info = unit_params::propulsion::declare(info, PROPULSION);
         unit_params::motor_propeller::declare(info, MOTOR_PROPELLER)
@@ -111,19 +186,45 @@ impl Unit for Propulsion {
         Ok(())
     }
 
+    const DIRECTIONAL_DERIVATIVES: bool = true;
+
     fn evaluate(&mut self, _time: f64, v: &mut Values, log: &Log) -> Result<(), Error> {
         let command = v.array::<4>(MOTOR_COMMAND);
-        if !self.warned_command && command.iter().any(|u| !(0.0..=1.0).contains(u)) {
-            log.warning(&format!(
-                "motor_command {command:?} outside [0, 1]: clamped (motor saturation)"
-            ));
-            self.warned_command = true;
+        if command.iter().any(|u| !(0.0..=1.0).contains(u)) {
+            unit_params::warn_once(
+                &mut self.warned_command,
+                log,
+                &format!("motor_command {command:?} outside [0, 1]: clamped (motor saturation)"),
+            );
         }
-        let v_axial = self.axial_airspeed(v, log);
-        let out = self
-            .model
-            .evaluate(&v.array::<4>(ROTOR_SPEED), &command, v_axial);
-        v.set_array(DERIVATIVES, &out.acceleration);
+        let attitude =
+            unit_params::attitude_input(v, ATTITUDE, &mut self.warned_zero_attitude, log);
+        self.continuous(v, &attitude);
+        Ok(())
+    }
+
+    fn evaluate_dual(&self, _time: f64, v: &mut DualValues<'_>) -> Option<Result<(), Error>> {
+        let attitude = unit_params::quaternion_of(v, ATTITUDE).unwrap_or_default();
+        self.continuous(v, &attitude);
+        Some(Ok(()))
+    }
+}
+
+impl Propulsion {
+    /// The four rotors at the inputs and rotor speeds, written once for the evaluation (f64)
+    /// and its directional derivatives (dual numbers).
+    fn continuous<S: Store>(&self, v: &mut S, attitude: &UnitQuaternion<S::Scalar>) {
+        let v_axial = propulsion::axial_airspeed_generic(
+            attitude,
+            &Vector3::from(v.array::<3>(VELOCITY)),
+            &Vector3::from(v.array::<3>(WIND)),
+        );
+        let out = self.model.evaluate_generic(
+            &v.array::<4>(ROTOR_SPEED),
+            &v.array::<4>(MOTOR_COMMAND),
+            v_axial,
+        );
+        v.set_array(DER_ROTOR_SPEED, &out.acceleration);
         v.set_real(THRUST, out.thrust);
         v.set_array(TORQUE, out.torque.as_slice());
         v.set_array(ROTOR_THRUST, &out.rotor_thrust);
@@ -131,7 +232,6 @@ impl Unit for Propulsion {
         v.set_array(ADVANCE_RATIO, &out.advance_ratio);
         v.set_array(MOTOR_CURRENT, &out.current);
         v.set_real(AXIAL_AIRSPEED, v_axial);
-        Ok(())
     }
 }
 

@@ -1,19 +1,54 @@
 //! `trajectory`: plays a flat-output trajectory file (Lu et al. §4: the flat output is the
 //! position p; Algorithm 1 needs p⁽⁰⁾…p⁽⁴⁾). Past its end it holds the final state.
 
-use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, real};
+use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, export_fmi2};
 use serde::{Deserialize, Serialize};
+use vars::*;
 use vtol_controllers::trajectory::Trajectory;
 
-const POSITION_REF: Vr = 0;
-const VELOCITY_REF: Vr = 3;
-const ACCELERATION_REF: Vr = 6;
-const JERK_REF: Vr = 9;
-const SNAP_REF: Vr = 12;
-const DURATION: Vr = 15;
-const TRAJECTORY_FILE: Vr = 20;
+/// The unit's variables, one declaration each; value references follow the order.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Var, block, real};
 
-const NED: &[&str] = &["north", "east", "down"];
+    const NED: &[&str] = &["north", "east", "down"];
+
+    /// Reference position p, world NED
+    pub const POSITION_REF: Var = real("position_ref", "m")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference velocity p', world NED
+    pub const VELOCITY_REF: Var = real("velocity_ref", "m/s")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference acceleration p'', world NED
+    pub const ACCELERATION_REF: Var = real("acceleration_ref", "m/s2")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference jerk p(3), world NED
+    pub const JERK_REF: Var = real("jerk_ref", "m/s3")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Reference snap p(4), world NED
+    pub const SNAP_REF: Var = real("snap_ref", "m/s4")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[]);
+    /// Duration of the trajectory; past its end the final state is held
+    pub const DURATION: Var = real("duration", "s").output().depends_on(&[]);
+    /// The trajectory_file parameter (unit_params::trajectory)
+    #[vr(20)]
+    pub const TRAJECTORY: Var = block(unit_params::trajectory::VARIABLES);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct TrajectoryPlayer {
@@ -26,17 +61,12 @@ impl Unit for TrajectoryPlayer {
             "trajectory",
             "Flat-output trajectory player: position and its derivatives up to snap from a JSON trajectory file (Lu et al. 2023, sec. 4)",
         )
-        .var(real("position_ref", POSITION_REF, "m").output().vector(3).components(NED).depends_on([]).describe("Reference position p, world NED"))
-        .var(real("velocity_ref", VELOCITY_REF, "m/s").output().vector(3).components(NED).depends_on([]).describe("Reference velocity p', world NED"))
-        .var(real("acceleration_ref", ACCELERATION_REF, "m/s2").output().vector(3).components(NED).depends_on([]).describe("Reference acceleration p'', world NED"))
-        .var(real("jerk_ref", JERK_REF, "m/s3").output().vector(3).components(NED).depends_on([]).describe("Reference jerk p(3), world NED"))
-        .var(real("snap_ref", SNAP_REF, "m/s4").output().vector(3).components(NED).depends_on([]).describe("Reference snap p(4), world NED"))
-        .var(real("duration", DURATION, "s").output().depends_on([]).describe("Duration of the trajectory; past its end the final state is held"));
-        unit_params::trajectory::declare(info, TRAJECTORY_FILE)
+        .vars(VARIABLES);
+        unit_params::trajectory::declare(info, TRAJECTORY)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
-        let trajectory = unit_params::trajectory::load(setup, TRAJECTORY_FILE)?;
+        let trajectory = unit_params::trajectory::load(setup, TRAJECTORY)?;
         Ok(TrajectoryPlayer { trajectory })
     }
 

@@ -3,25 +3,67 @@
 //! The turbulence is a sum of sinusoids with seeded phases: a stateless function of time,
 //! altitude and seed, so Co-Simulation, Model Exchange and reruns all see the same wind.
 
-use fmu_export::{Error, Log, ModelInfo, Setup, Unit, Values, Vr, export_fmi2, integer, real};
+use fmu_export::{DualValues, Error, Log, ModelInfo, Setup, Store, Unit, Values, export_fmi2};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
-use vtol_models::limits;
+use vars::*;
 use vtol_models::wind::{WindField, WindParams};
 
-const POSITION: Vr = 0;
-const WIND: Vr = 3;
-const MEAN_WIND: Vr = 10;
-const TURBULENCE_W20: Vr = 13;
-const TURBULENCE_AIRSPEED: Vr = 14;
-const SEED: Vr = 15;
-const COMPONENTS: Vr = 16;
-const GUST_AMPLITUDE: Vr = 17;
-const GUST_START: Vr = 20;
-const GUST_DURATION: Vr = 21;
+/// The unit's variables, one declaration each; value references follow the order. The
+/// defaults of the turbulence and gust are `WindParams::default()`, set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Var, integer, real};
+    use vtol_models::limits;
 
-const NED: &[&str] = &["north", "east", "down"];
+    const NED: &[&str] = &["north", "east", "down"];
+
+    /// Vehicle position, world NED (altitude = -position[3] sets the turbulence scale)
+    pub const POSITION: Var = real("position", "m")
+        .input()
+        .vector(3)
+        .range(&limits::POSITION)
+        .components(NED);
+    /// Wind velocity w, world NED
+    pub const WIND: Var = real("wind", "m/s")
+        .output()
+        .vector(3)
+        .components(NED)
+        .depends_on(&[POSITION.span()]);
+    /// Mean (steady) wind velocity, world NED
+    #[vr(10)]
+    pub const MEAN_WIND: Var = real("mean_wind", "m/s")
+        .parameter()
+        .vector(3)
+        .range(&limits::WIND)
+        .components(NED);
+    /// Wind speed at 20 ft setting the turbulence intensity (MIL-F-8785C: light 7.7, moderate
+    /// 15.4, severe 23.2 m/s); 0 = no turbulence; at most 50 (the turbulence power grows as
+    /// W20^2)
+    pub const TURBULENCE_W20: Var = real("turbulence_w20", "m/s")
+        .parameter()
+        .range(&limits::TURBULENCE_W20);
+    /// Nominal airspeed V converting the Dryden spatial spectra to time (frozen turbulence)
+    pub const TURBULENCE_AIRSPEED: Var = real("turbulence_airspeed", "m/s")
+        .parameter()
+        .range(&limits::TURBULENCE_AIRSPEED);
+    /// Seed of the turbulence phases: same seed, same wind
+    pub const SEED: Var = integer("seed", 0).min(0.0).max(i32::MAX as f64);
+    /// Sinusoids per axis in the turbulence sum
+    pub const COMPONENTS: Var = integer("components", 0).min(1.0).max(1024.0);
+    /// Peak of the 1-cosine gust, world NED
+    pub const GUST_AMPLITUDE: Var = real("gust_amplitude", "m/s")
+        .parameter()
+        .vector(3)
+        .range(&limits::WIND)
+        .components(NED);
+    /// Time the gust begins
+    pub const GUST_START: Var = real("gust_start", "s").parameter().range(&limits::TIME);
+    /// Length of the gust (0 = no gust)
+    pub const GUST_DURATION: Var = real("gust_duration", "s")
+        .parameter()
+        .range(&limits::DURATION);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct Wind {
@@ -35,16 +77,13 @@ impl Unit for Wind {
             "wind",
             "Wind velocity at the vehicle: mean wind + Dryden turbulence (MIL-F-8785C, low altitude) + 1-cosine gust, world NED",
         )
-        .var(real("position", POSITION, "m").input().vector(3).range(&limits::POSITION).components(NED).describe("Vehicle position, world NED (altitude = -position[3] sets the turbulence scale)"))
-        .var(real("wind", WIND, "m/s").output().vector(3).components(NED).depends_on(POSITION..POSITION + 3).describe("Wind velocity w, world NED"))
-        .var(real("mean_wind", MEAN_WIND, "m/s").parameter().vector(3).range(&limits::WIND).components(NED).describe("Mean (steady) wind velocity, world NED"))
-        .var(real("turbulence_w20", TURBULENCE_W20, "m/s").parameter().start(d.turbulence_w20).range(&limits::TURBULENCE_W20).describe("Wind speed at 20 ft setting the turbulence intensity (MIL-F-8785C: light 7.7, moderate 15.4, severe 23.2 m/s); 0 = no turbulence; at most 50 (the turbulence power grows as W20^2)"))
-        .var(real("turbulence_airspeed", TURBULENCE_AIRSPEED, "m/s").parameter().start(d.turbulence_airspeed).range(&limits::TURBULENCE_AIRSPEED).describe("Nominal airspeed V converting the Dryden spatial spectra to time (frozen turbulence)"))
-        .var(integer("seed", SEED, d.seed as i32).min(0.0).max(i32::MAX.into()).describe("Seed of the turbulence phases: same seed, same wind"))
-        .var(integer("components", COMPONENTS, d.components as i32).min(1.0).max(1024.0).describe("Sinusoids per axis in the turbulence sum"))
-        .var(real("gust_amplitude", GUST_AMPLITUDE, "m/s").parameter().vector(3).range(&limits::WIND).components(NED).describe("Peak of the 1-cosine gust, world NED"))
-        .var(real("gust_start", GUST_START, "s").parameter().start(d.gust_start).range(&limits::TIME).describe("Time the gust begins"))
-        .var(real("gust_duration", GUST_DURATION, "s").parameter().start(d.gust_duration).range(&limits::DURATION).describe("Length of the gust (0 = no gust)"))
+        .vars(VARIABLES)
+        .set_start(TURBULENCE_W20, d.turbulence_w20)
+        .set_start(TURBULENCE_AIRSPEED, d.turbulence_airspeed)
+        .set_start(SEED, d.seed as f64)
+        .set_start(COMPONENTS, d.components as f64)
+        .set_start(GUST_START, d.gust_start)
+        .set_start(GUST_DURATION, d.gust_duration)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
@@ -63,10 +102,25 @@ impl Unit for Wind {
         Ok(Wind { field })
     }
 
+    const DIRECTIONAL_DERIVATIVES: bool = true;
+
     fn evaluate(&mut self, time: f64, v: &mut Values, _log: &Log) -> Result<(), Error> {
-        let p = Vector3::from(v.array::<3>(POSITION));
-        v.set_array(WIND, self.field.velocity(time, &p).as_slice());
+        self.continuous(time, v);
         Ok(())
+    }
+
+    fn evaluate_dual(&self, time: f64, v: &mut DualValues<'_>) -> Option<Result<(), Error>> {
+        self.continuous(time, v);
+        Some(Ok(()))
+    }
+}
+
+impl Wind {
+    /// The wind at the vehicle, written once for the evaluation (f64) and its directional
+    /// derivatives (dual numbers): only the altitude enters, through the Dryden scales.
+    fn continuous<S: Store>(&self, time: f64, v: &mut S) {
+        let p = Vector3::from(v.array::<3>(POSITION));
+        v.set_array(WIND, self.field.velocity_generic(time, &p).as_slice());
     }
 }
 

@@ -11,43 +11,99 @@
 //! through the transitions; with `hold_at_low_airspeed` false it is 0 there instead, the letter
 //! of §8.1 ("when the vehicle speed is below this threshold … no wind speed is compensated").
 
-use fmu_export::{
-    Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, Vr, boolean, export_fmi2, real,
-};
+use fmu_export::{Error, Log, ModelInfo, SampleClock, Setup, Unit, Values, export_fmi2};
 use nalgebra::Vector3;
 use serde::{Deserialize, Serialize};
-use unit_params::Ranged;
+pub use vars::*;
 use vtol_controllers::wind_estimation::{AirspeedSample, WindEstimator, WindEstimatorParams};
-use vtol_models::limits;
-
-const VELOCITY: Vr = 0;
-const ATTITUDE: Vr = 3;
-const AIRSPEED: Vr = 7;
-const WIND_ESTIMATE: Vr = 10;
-const WIND_VARIANCE: Vr = 13;
-const UPDATING: Vr = 15;
-const SURROGATE_WIND: Vr = 16;
-const SAMPLE_PERIOD: Vr = 20;
-const PROCESS_NOISE: Vr = 21;
-const AIRSPEED_NOISE_STD: Vr = 22;
-const INITIAL_STD: Vr = 23;
-const AIRSPEED_MIN: Vr = 24;
-const COMPENSATE: Vr = 25;
-const HOLD_AT_LOW_AIRSPEED: Vr = 26;
-
-const NED: &[&str] = &["north", "east", "down"];
-const NE: &[&str] = &["north", "east"];
-const WXYZ: &[&str] = &["w", "x", "y", "z"];
 
 const ABOUT: &str = "Horizontal wind estimate (Lu et al. 2023, sec. 8.1, after Johansen et al. 2015): Kalman filter on a constant-wind model, updated by the pitot on the nose while the airspeed |v - w_estimate| exceeds airspeed_min";
-const ABOUT_ESTIMATE: &str = "Estimated wind (north, east, 0), world NED: 0 until the first update, held while the airspeed is low";
-const ABOUT_SURROGATE: &str = "Surrogate wind w_bar (north, east, 0) for flatness.wind_estimate and mpc.wind_estimate: wind_estimate, or 0 when compensate is false (or below airspeed_min without hold_at_low_airspeed)";
-const ABOUT_PROCESS: &str =
-    "Spectral density q of the wind's random walk per horizontal axis (P grows by q T per sample)";
-const ABOUT_NOISE: &str = "Standard deviation of the airspeed the constant-wind model does not explain: pitot noise, turbulence, projected velocity and attitude errors";
-const ABOUT_HOLD: &str = "true: below airspeed_min surrogate_wind holds the estimate; false: it is 0 there (no compensation at low speed, Lu sec. 8.1)";
-const ABOUT_COMPENSATE: &str =
-    "false: surrogate_wind is 0 (no wind compensation) while the filter keeps estimating";
+
+/// The unit's variables, one declaration each; value references follow the order. The filter
+/// defaults (`WindEstimatorParams::default()`) are set in `model_info`.
+#[fmu_export::variables]
+pub mod vars {
+    use fmu_export::declare::{Span, Var, boolean, real};
+    use vtol_controllers::wind_estimation::WindEstimatorParams;
+    use vtol_models::limits;
+
+    const NED: &[&str] = &["north", "east", "down"];
+    const NE: &[&str] = &["north", "east"];
+    const WXYZ: &[&str] = &["w", "x", "y", "z"];
+    /// Every input: each sample of the filter reads all of them.
+    const INPUTS: &[Span] = &[VELOCITY.span(), ATTITUDE.span(), AIRSPEED.span()];
+
+    /// Measured inertial velocity, world NED
+    pub const VELOCITY: Var = real("velocity", "m/s")
+        .input()
+        .vector(3)
+        .range(&limits::VELOCITY)
+        .components(NED);
+    /// Measured attitude quaternion (w, x, y, z), body to world
+    pub const ATTITUDE: Var = real("attitude", "1")
+        .input()
+        .starts(&[1.0, 0.0, 0.0, 0.0])
+        .range(&limits::QUATERNION)
+        .components(WXYZ);
+    /// Pitot reading: airspeed along the nose x_b (sensors.airspeed_measured)
+    pub const AIRSPEED: Var = real("airspeed", "m/s").input().range(&limits::VELOCITY);
+    /// Estimated wind (north, east, 0), world NED: 0 until the first update, held while the
+    /// airspeed is low
+    #[vr(10)]
+    pub const WIND_ESTIMATE: Var = real("wind_estimate", "m/s")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(INPUTS);
+    /// Variances of the north and east estimates (the covariance diagonal)
+    pub const WIND_VARIANCE: Var = real("wind_variance", "m2/s2")
+        .discrete_output()
+        .vector(2)
+        .components(NE)
+        .depends_on(INPUTS);
+    /// The last sample updated the estimate (airspeed |v - w_estimate| above airspeed_min, flow
+    /// from the nose)
+    pub const UPDATING: Var = boolean("updating", false)
+        .discrete_output()
+        .depends_on(INPUTS);
+    /// Surrogate wind w_bar (north, east, 0) for flatness.wind_estimate and mpc.wind_estimate:
+    /// wind_estimate, or 0 when compensate is false (or below airspeed_min without
+    /// hold_at_low_airspeed)
+    pub const SURROGATE_WIND: Var = real("surrogate_wind", "m/s")
+        .discrete_output()
+        .vector(3)
+        .components(NED)
+        .depends_on(INPUTS);
+    /// Sample period of the filter
+    #[vr(20)]
+    pub const SAMPLE_PERIOD: Var = real("sample_period", "s")
+        .parameter()
+        .range(&limits::SAMPLE_PERIOD);
+    /// Spectral density q of the wind's random walk per horizontal axis (P grows by q T per
+    /// sample)
+    pub const PROCESS_NOISE: Var = real("process_noise", "m2/s3")
+        .parameter()
+        .range(&WindEstimatorParams::PROCESS_NOISE);
+    /// Standard deviation of the airspeed the constant-wind model does not explain: pitot noise,
+    /// turbulence, projected velocity and attitude errors
+    pub const AIRSPEED_NOISE_STD: Var = real("airspeed_noise_std", "m/s")
+        .parameter()
+        .range(&WindEstimatorParams::STD);
+    /// Standard deviation of the initial estimate 0, per axis
+    pub const INITIAL_STD: Var = real("initial_std", "m/s")
+        .parameter()
+        .range(&WindEstimatorParams::STD);
+    /// A sample updates only when the airspeed |v - w_estimate| exceeds this (5 m/s in Lu sec.
+    /// 8.1)
+    pub const AIRSPEED_MIN: Var = real("airspeed_min", "m/s")
+        .parameter()
+        .range(&WindEstimatorParams::AIRSPEED_MIN);
+    /// false: surrogate_wind is 0 (no wind compensation) while the filter keeps estimating
+    pub const COMPENSATE: Var = boolean("compensate", true);
+    /// true: below airspeed_min surrogate_wind holds the estimate; false: it is 0 there (no
+    /// compensation at low speed, Lu sec. 8.1)
+    pub const HOLD_AT_LOW_AIRSPEED: Var = boolean("hold_at_low_airspeed", true);
+}
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub struct WindEstimatorUnit {
@@ -61,22 +117,13 @@ pub struct WindEstimatorUnit {
 impl Unit for WindEstimatorUnit {
     fn model_info() -> ModelInfo {
         let d = WindEstimatorParams::default();
-        let inputs: Vec<Vr> = (VELOCITY..=AIRSPEED).collect();
         ModelInfo::new("wind_estimator", ABOUT)
-            .var(real("velocity", VELOCITY, "m/s").input().vector(3).range(&limits::VELOCITY).components(NED).describe("Measured inertial velocity, world NED"))
-            .var(real("attitude", ATTITUDE, "1").input().starts(&[1.0, 0.0, 0.0, 0.0]).range(&limits::QUATERNION).components(WXYZ).describe("Measured attitude quaternion (w, x, y, z), body to world"))
-            .var(real("airspeed", AIRSPEED, "m/s").input().range(&limits::VELOCITY).describe("Pitot reading: airspeed along the nose x_b (sensors.airspeed_measured)"))
-            .var(real("wind_estimate", WIND_ESTIMATE, "m/s").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe(ABOUT_ESTIMATE))
-            .var(real("wind_variance", WIND_VARIANCE, "m2/s2").discrete_output().vector(2).components(NE).depends_on(inputs.clone()).describe("Variances of the north and east estimates (the covariance diagonal)"))
-            .var(real("surrogate_wind", SURROGATE_WIND, "m/s").discrete_output().vector(3).components(NED).depends_on(inputs.clone()).describe(ABOUT_SURROGATE))
-            .var(boolean("updating", UPDATING, false).discrete_output().depends_on(inputs).describe("The last sample updated the estimate (airspeed |v - w_estimate| above airspeed_min, flow from the nose)"))
-            .var(real("sample_period", SAMPLE_PERIOD, "s").parameter().start(d.sample_period).range(&limits::SAMPLE_PERIOD).describe("Sample period of the filter"))
-            .var(real("process_noise", PROCESS_NOISE, "m2/s3").parameter().start(d.process_noise).range(&WindEstimatorParams::PROCESS_NOISE).describe(ABOUT_PROCESS))
-            .var(real("airspeed_noise_std", AIRSPEED_NOISE_STD, "m/s").parameter().start(d.airspeed_noise_std).range(&WindEstimatorParams::STD).describe(ABOUT_NOISE))
-            .var(real("initial_std", INITIAL_STD, "m/s").parameter().start(d.initial_std).range(&WindEstimatorParams::STD).describe("Standard deviation of the initial estimate 0, per axis"))
-            .var(real("airspeed_min", AIRSPEED_MIN, "m/s").parameter().start(d.airspeed_min).range(&WindEstimatorParams::AIRSPEED_MIN).describe("A sample updates only when the airspeed |v - w_estimate| exceeds this (5 m/s in Lu sec. 8.1)"))
-            .var(boolean("compensate", COMPENSATE, true).describe(ABOUT_COMPENSATE))
-            .var(boolean("hold_at_low_airspeed", HOLD_AT_LOW_AIRSPEED, true).describe(ABOUT_HOLD))
+            .vars(VARIABLES)
+            .set_start(SAMPLE_PERIOD, d.sample_period)
+            .set_start(PROCESS_NOISE, d.process_noise)
+            .set_start(AIRSPEED_NOISE_STD, d.airspeed_noise_std)
+            .set_start(INITIAL_STD, d.initial_std)
+            .set_start(AIRSPEED_MIN, d.airspeed_min)
     }
 
     fn new(setup: &Setup<'_>) -> Result<Self, Error> {
