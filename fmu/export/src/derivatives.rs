@@ -109,11 +109,7 @@ impl<U: Unit> crate::Instance<U> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), Error> {
-        self.check_partials(unknowns, knowns)?;
-        if let Some(&bad) = seed.iter().find(|s| !s.is_finite()) {
-            return Err(Error::new(format!("seed value {bad} is not finite")));
-        }
-        self.refresh()?;
+        self.prepare_partials(unknowns, knowns, seed)?;
         self.seeded_pass(knowns, seed)?;
         for (o, &u) in out.iter_mut().zip(unknowns) {
             *o = self.dual_scratch[u as usize].eps;
@@ -130,11 +126,7 @@ impl<U: Unit> crate::Instance<U> {
         seed: &[f64],
         out: &mut [f64],
     ) -> Result<(), Error> {
-        self.check_partials(unknowns, knowns)?;
-        if let Some(&bad) = seed.iter().find(|s| !s.is_finite()) {
-            return Err(Error::new(format!("seed value {bad} is not finite")));
-        }
-        self.refresh()?;
+        self.prepare_partials(unknowns, knowns, seed)?;
         for (j, o) in out.iter_mut().enumerate() {
             self.seeded_pass(&knowns[j..=j], &[1.0])?;
             *o = unknowns
@@ -144,6 +136,20 @@ impl<U: Unit> crate::Instance<U> {
                 .sum();
         }
         Ok(())
+    }
+
+    /// The checks both derivatives make, then the values brought up to date.
+    fn prepare_partials(
+        &mut self,
+        unknowns: &[Vr],
+        knowns: &[Vr],
+        seed: &[f64],
+    ) -> Result<(), Error> {
+        self.check_partials(unknowns, knowns)?;
+        if let Some(&bad) = seed.iter().find(|s| !s.is_finite()) {
+            return Err(Error::new(format!("seed value {bad} is not finite")));
+        }
+        self.refresh()
     }
 
     /// Evaluate on dual numbers with `seed` on `knowns` (the rest of the dual parts 0).

@@ -225,6 +225,25 @@ impl Fmu {
         self.index_of(name).map(|i| &self.variables[i])
     }
 
+    /// Each start value with its variable; an unknown name is an error naming it and the FMU.
+    pub fn start_variables<'a>(
+        &self,
+        start_values: &'a [(String, Value)],
+    ) -> Result<Vec<(&Variable, &'a Value)>> {
+        start_values
+            .iter()
+            .map(|(n, v)| {
+                let var = self.variable(n).ok_or_else(|| {
+                    Error::Config(format!(
+                        "'{n}': {} has no such variable",
+                        self.path.display()
+                    ))
+                })?;
+                Ok((var, v))
+            })
+            .collect()
+    }
+
     /// Indices of the outputs, in declaration order.
     pub fn outputs(&self) -> impl Iterator<Item = usize> + '_ {
         self.variables

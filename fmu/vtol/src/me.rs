@@ -86,16 +86,7 @@ pub fn simulate_fmu(fmu: &Fmu, options: &MeOptions) -> Result<Recording> {
             }
         }
     }
-    let mut starts = Vec::new();
-    for (n, v) in &options.start_values {
-        let var = fmu.variable(n).ok_or_else(|| {
-            Error::Config(format!(
-                "'{n}': {} has no such variable",
-                fmu.path.display()
-            ))
-        })?;
-        starts.push((var, v));
-    }
+    let starts = fmu.start_variables(&options.start_values)?;
 
     logging::clear();
     let serr = |m: String| Error::Setup {

@@ -121,16 +121,7 @@ pub fn linearize_fmu(
 ) -> Result<(StateSpace, PointValues)> {
     require_directional_derivatives(fmu)?;
     let layout = Layout::of(fmu)?;
-    let mut starts = Vec::with_capacity(start_values.len());
-    for (n, v) in start_values {
-        let var = fmu.variable(n).ok_or_else(|| {
-            Error::Config(format!(
-                "'{n}': {} has no such variable",
-                fmu.path.display()
-            ))
-        })?;
-        starts.push((var, v));
-    }
+    let starts = fmu.start_variables(start_values)?;
     logging::install();
     logging::clear();
     let serr = |m: String| Error::Setup {
